@@ -47,10 +47,7 @@ pub fn presets_json() -> String {
 }
 
 fn errors_json(errors: &[crate::case::validate::CaseError]) -> serde_json::Value {
-    errors
-        .iter()
-        .map(|e| serde_json::json!({ "field": e.field, "value": e.value, "message": e.to_string() }))
-        .collect()
+    errors.iter().map(|e| serde_json::json!({ "field": e.field, "value": e.value, "message": e.to_string() })).collect()
 }
 
 /// Checks a case: JSON `{"ok": bool, "errors": [{"field", "value", "message"}]}`.
@@ -76,9 +73,8 @@ impl Simulation {
     /// Sets up `model` (`"usll"` or `"ll"`) on a case; throws with the case's errors.
     #[wasm_bindgen(constructor)]
     pub fn new(case_json: &str, model: &str) -> Result<Simulation, JsError> {
-        let case = parse_case(case_json).map_err(|e| {
-            JsError::new(&e.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; "))
-        })?;
+        let case = parse_case(case_json)
+            .map_err(|e| JsError::new(&e.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; ")))?;
         let model = match model {
             "usll" => Model::Usll,
             "ll" => Model::Ll,

@@ -15,7 +15,8 @@ const HALF: f64 = 1e4 * RC;
 
 /// Speed at distance h from the middle of a long segment along x.
 fn speed(model: CoreModel, rc: f64, h: f64) -> f64 {
-    segment_velocity(DVec3::new(0.0, h, 0.0), DVec3::new(-HALF, 0.0, 0.0), DVec3::new(HALF, 0.0, 0.0), GAMMA, model, rc).z
+    segment_velocity(DVec3::new(0.0, h, 0.0), DVec3::new(-HALF, 0.0, 0.0), DVec3::new(HALF, 0.0, 0.0), GAMMA, model, rc)
+        .z
 }
 
 /// The core factors the kernel documents: Rankine h²/r_c² inside, 1 outside; Vatistas
@@ -36,7 +37,12 @@ fn every_core_factor_follows_its_closed_form_and_tends_to_one_far_away() {
         for h in [0.01 * RC, 0.3 * RC, RC, 2.0 * RC, 10.0 * RC, 100.0 * RC] {
             let ratio = speed(model, RC, h) / speed(CoreModel::None, 0.0, h);
             // Tolerance 1e-12: the same geometry, so only K(h) differs.
-            assert!((ratio - factor(model, h)).abs() < 1e-12, "{model:?} at h/rc = {}: {ratio} vs {}", h / RC, factor(model, h));
+            assert!(
+                (ratio - factor(model, h)).abs() < 1e-12,
+                "{model:?} at h/rc = {}: {ratio} vs {}",
+                h / RC,
+                factor(model, h)
+            );
         }
         // Far away: Vatistas differs from 1 by (r_c/h)⁴/2 = 5e-9 at 100 r_c, the others by
         // nothing (Rankine) or e^{−α·1e4} (Lamb-Oseen).
@@ -51,12 +57,20 @@ fn inside_the_core_the_velocity_falls_linearly_to_zero() {
     let solid_body = GAMMA * h / (2.0 * PI * RC * RC);
     // Leading terms at h/r_c = 1e-3: Rankine exact, Vatistas 1 − (h/r_c)⁴/2, Lamb-Oseen
     // α(1 − α (h/r_c)²/2): relative 1e-6 covers those and the finite length.
-    for (model, slope) in [(CoreModel::Rankine, 1.0), (CoreModel::Vatistas, 1.0), (CoreModel::LambOseen, LAMB_OSEEN_ALPHA)] {
+    for (model, slope) in
+        [(CoreModel::Rankine, 1.0), (CoreModel::Vatistas, 1.0), (CoreModel::LambOseen, LAMB_OSEEN_ALPHA)]
+    {
         let u = speed(model, RC, h);
         assert!((u / (slope * solid_body) - 1.0).abs() < 1e-6, "{model:?}: {u} vs {}", slope * solid_body);
         // Exactly on the axis: zero.
-        let on_axis =
-            segment_velocity(DVec3::new(0.3, 0.0, 0.0), DVec3::new(-HALF, 0.0, 0.0), DVec3::new(HALF, 0.0, 0.0), GAMMA, model, RC);
+        let on_axis = segment_velocity(
+            DVec3::new(0.3, 0.0, 0.0),
+            DVec3::new(-HALF, 0.0, 0.0),
+            DVec3::new(HALF, 0.0, 0.0),
+            GAMMA,
+            model,
+            RC,
+        );
         assert_eq!(on_axis, DVec3::ZERO, "{model:?} on the axis");
     }
 }

@@ -22,7 +22,14 @@ fn long_segment_tends_to_the_infinite_line() {
                  // Length L = 2000 h: the finite line falls short of Γ/(2πh) by the factor
                  // (L/2)/√((L/2)² + h²), i.e. by 1 − 1/√(1 + (2h/L)²) ≈ 2(h/L)² = 5e-7.
     let half = 1000.0 * h;
-    let u = segment_velocity(DVec3::new(0.0, h, 0.0), DVec3::new(-half, 0.0, 0.0), DVec3::new(half, 0.0, 0.0), gamma, CoreModel::None, 0.0);
+    let u = segment_velocity(
+        DVec3::new(0.0, h, 0.0),
+        DVec3::new(-half, 0.0, 0.0),
+        DVec3::new(half, 0.0, 0.0),
+        gamma,
+        CoreModel::None,
+        0.0,
+    );
     let infinite = gamma / (2.0 * PI * h);
     let deficit = 1.0 - half / (half * half + h * h).sqrt();
     // Direction: x̂ × ŷ = ẑ for a vortex along +x seen from +y.

@@ -45,7 +45,10 @@ fn polygon_centre_tends_to_the_circular_ring() {
         let x = PI / n as f64;
         let excess = x * x / 3.0;
         let rel = (u.z - circle) / circle;
-        assert!(rel > 0.0 && (rel - excess).abs() < 0.2 * excess + 1e-13, "N = {n}: excess {rel:e}, leading term {excess:e}");
+        assert!(
+            rel > 0.0 && (rel - excess).abs() < 0.2 * excess + 1e-13,
+            "N = {n}: excess {rel:e}, leading term {excess:e}"
+        );
     }
 }
 

@@ -74,7 +74,11 @@ fn degenerate_segments_induce_nothing() {
     // A core model with zero radius behaves as the core-less kernel, cut-off included.
     let p = (A + B) * 0.5 + DVec3::new(0.0, 0.0, 0.2);
     for model in [CoreModel::Rankine, CoreModel::Vatistas, CoreModel::LambOseen] {
-        assert_eq!(segment_velocity(p, A, B, GAMMA, model, 0.0), segment_velocity(p, A, B, GAMMA, CoreModel::None, 0.0), "{model:?}");
+        assert_eq!(
+            segment_velocity(p, A, B, GAMMA, model, 0.0),
+            segment_velocity(p, A, B, GAMMA, CoreModel::None, 0.0),
+            "{model:?}"
+        );
         assert_eq!(segment_velocity((A + B) * 0.5, A, B, GAMMA, model, 0.0), DVec3::ZERO, "{model:?} on the line");
     }
 }

@@ -26,7 +26,10 @@ fn a_segment_equals_the_sum_of_its_halves() {
             let halves = segment_velocity(*p, a, m, gamma, model, rc) + segment_velocity(*p, m, b, gamma, model, rc);
             // Tolerance: 1e-12 of the local scale plus round-off of the two terms.
             let scale = whole.length().max(halves.length()).max(1e-300);
-            assert!((whole - halves).length() <= 1e-12 * scale, "{model:?}, split at {m_frac}, point {p:?}: {whole:?} vs {halves:?}");
+            assert!(
+                (whole - halves).length() <= 1e-12 * scale,
+                "{model:?}, split at {m_frac}, point {p:?}: {whole:?} vs {halves:?}"
+            );
         }
     }
 }

@@ -59,7 +59,10 @@ fn preset_numbers_follow_the_cited_sources() {
     let Some(Case::Rotor(bo)) = preset("bo105-hover") else { panic!("bo105-hover is a rotor") };
     // Seed Table 1 / DESIGN.md: 4 blades, R 2.0 m, c 0.121 m, cutout 0.25 R, −4 deg/m at 0.75 R.
     assert_eq!((bo.rotor.blades, bo.rotor.radius_m, bo.rotor.chord_m), (4, 2.0, Some(0.121)));
-    assert_eq!((bo.rotor.root_cutout_m, bo.rotor.twist_deg_per_m, bo.rotor.twist_zero_station_m), (0.5, Some(-4.0), Some(1.5)));
+    assert_eq!(
+        (bo.rotor.root_cutout_m, bo.rotor.twist_deg_per_m, bo.rotor.twist_zero_station_m),
+        (0.5, Some(-4.0), Some(1.5))
+    );
     assert_eq!(bo.rotor.airfoil.mean_line.as_deref(), Some("naca23012"));
     assert_eq!((bo.operation.rpm, bo.operation.collective_deg, bo.operation.axial_speed_m_s), (1041.0, 5.0, 0.0));
     // Tip Mach number, DESIGN.md: "about 0.64". ΩR = 1041·π/30·2 = 218.0 m/s; /340.3.
@@ -72,7 +75,8 @@ fn preset_numbers_follow_the_cited_sources() {
     assert_eq!((pp.rotor.radius_m, pp.rotor.chord_m, pp.rotor.twist_deg_per_m), (3.6, Some(0.25), Some(-7.64)));
     assert_eq!((pp.operation.rpm, pp.operation.collective_deg), (300.0, 55.0));
     // DESIGN.md: the undisturbed inflow angle at the proprotor tip is ≈ 42°.
-    let phi_tip = (pp.operation.axial_speed_m_s / (pp.operation.rpm * PI / 30.0 * pp.rotor.radius_m)).atan().to_degrees();
+    let phi_tip =
+        (pp.operation.axial_speed_m_s / (pp.operation.rpm * PI / 30.0 * pp.rotor.radius_m)).atan().to_degrees();
     assert!((phi_tip - 42.3).abs() < 0.5, "proprotor tip inflow angle {phi_tip} deg");
 
     let Some(Case::Wing(we)) = preset("wing-elliptic") else { panic!("wing-elliptic is a wing") };

@@ -52,13 +52,33 @@ fn schema_errors_name_the_field_and_keep_serde_position() {
         "",
         "missing field `radius_m`",
     );
-    refused(&edited("bo105-hover", |v| _ = v["operation"].as_object_mut().unwrap().remove("rpm")), "operation.rpm", "", "missing field");
+    refused(
+        &edited("bo105-hover", |v| _ = v["operation"].as_object_mut().unwrap().remove("rpm")),
+        "operation.rpm",
+        "",
+        "missing field",
+    );
     // Wrong type.
-    refused(&edited("bo105-hover", |v| v["rotor"]["blades"] = json!("four")), "rotor.blades", "\"four\"", "invalid type");
+    refused(
+        &edited("bo105-hover", |v| v["rotor"]["blades"] = json!("four")),
+        "rotor.blades",
+        "\"four\"",
+        "invalid type",
+    );
     refused(&edited("bo105-hover", |v| v["rotor"]["blades"] = json!(4.5)), "rotor.blades", "4.5", "expected u32");
     // Bad enum name.
-    refused(&edited("bo105-hover", |v| v["solver"]["wake"] = json!("frozen")), "solver.wake", "\"frozen\"", "unknown variant `frozen`");
-    refused(&edited("bo105-hover", |v| v["solver"]["models"][1] = json!("bem")), "solver.models[1]", "\"bem\"", "unknown variant");
+    refused(
+        &edited("bo105-hover", |v| v["solver"]["wake"] = json!("frozen")),
+        "solver.wake",
+        "\"frozen\"",
+        "unknown variant `frozen`",
+    );
+    refused(
+        &edited("bo105-hover", |v| v["solver"]["models"][1] = json!("bem")),
+        "solver.models[1]",
+        "\"bem\"",
+        "unknown variant",
+    );
     // Inside a harmonic list.
     refused(
         &edited("bo105-pitch-2p", |v| v["motion"]["pitch"][0]["per_rev"] = json!("2")),
@@ -83,12 +103,32 @@ fn file_level_errors() {
     refused("{ \"kind\": \"rotor\", ", "json", "", "EOF");
     refused("[1, 2]", "json", "", "JSON object");
     refused(&edited("bo105-hover", |v| v["schema_version"] = json!(2)), "schema_version", "2", "schema_version 1");
-    refused(&edited("bo105-hover", |v| _ = v.as_object_mut().unwrap().remove("schema_version")), "schema_version", "", "schema_version 1");
-    refused(&edited("bo105-hover", |v| _ = v.as_object_mut().unwrap().remove("kind")), "kind", "", "\"rotor\" or \"wing\"");
-    refused(&edited("bo105-hover", |v| v["kind"] = json!("helicopter")), "kind", "\"helicopter\"", "\"rotor\" or \"wing\"");
+    refused(
+        &edited("bo105-hover", |v| _ = v.as_object_mut().unwrap().remove("schema_version")),
+        "schema_version",
+        "",
+        "schema_version 1",
+    );
+    refused(
+        &edited("bo105-hover", |v| _ = v.as_object_mut().unwrap().remove("kind")),
+        "kind",
+        "",
+        "\"rotor\" or \"wing\"",
+    );
+    refused(
+        &edited("bo105-hover", |v| v["kind"] = json!("helicopter")),
+        "kind",
+        "\"helicopter\"",
+        "\"rotor\" or \"wing\"",
+    );
     // A wing section in a rotor case, and a wing's field inside the rotor.
     refused(&edited("bo105-hover", |v| v["wing"] = json!({"span_m": 5.0})), "wing", "", "unknown field `wing`");
-    refused(&edited("bo105-hover", |v| v["rotor"]["span_m"] = json!(5.0)), "rotor.span_m", "", "unknown field `span_m`");
+    refused(
+        &edited("bo105-hover", |v| v["rotor"]["span_m"] = json!(5.0)),
+        "rotor.span_m",
+        "",
+        "unknown field `span_m`",
+    );
 }
 
 #[test]
@@ -99,21 +139,70 @@ fn range_errors_name_value_and_range() {
         ("bo105-hover", "/rotor/root_cutout_m", json!(1.9), "rotor.root_cutout_m", "1.9", "[0, 1.8) m"),
         ("bo105-hover", "/rotor/chord_m", json!(1.5), "rotor.chord_m", "1.5", "(0, 1] m"),
         ("bo105-hover", "/rotor/twist_zero_station_m", json!(2.5), "rotor.twist_zero_station_m", "2.5", "[0, 2] m"),
-        ("bo105-hover", "/rotor/pitch_axis_chord_fraction", json!(1.2), "rotor.pitch_axis_chord_fraction", "1.2", "[0, 1]"),
-        ("bo105-hover", "/rotor/airfoil/lift_slope_per_rad", json!(0.0), "rotor.airfoil.lift_slope_per_rad", "0", "(0, 10] 1/rad"),
+        (
+            "bo105-hover",
+            "/rotor/pitch_axis_chord_fraction",
+            json!(1.2),
+            "rotor.pitch_axis_chord_fraction",
+            "1.2",
+            "[0, 1]",
+        ),
+        (
+            "bo105-hover",
+            "/rotor/airfoil/lift_slope_per_rad",
+            json!(0.0),
+            "rotor.airfoil.lift_slope_per_rad",
+            "0",
+            "(0, 10] 1/rad",
+        ),
         ("bo105-hover", "/rotor/airfoil/cd0", json!(0.5), "rotor.airfoil.cd0", "0.5", "[0, 0.2]"),
         ("bo105-hover", "/rotor/airfoil/cd2_per_rad2", json!(-0.1), "rotor.airfoil.cd2_per_rad2", "-0.1", "[0, 10]"),
-        ("bo105-hover", "/rotor/airfoil/mean_line", json!("naca9999x"), "rotor.airfoil.mean_line", "naca9999x", "naca23012"),
+        (
+            "bo105-hover",
+            "/rotor/airfoil/mean_line",
+            json!("naca9999x"),
+            "rotor.airfoil.mean_line",
+            "naca9999x",
+            "naca23012",
+        ),
         ("bo105-hover", "/solver/azimuth_step_deg", json!(7.0), "solver.azimuth_step_deg", "7", "360/7 = 51.429"),
-        ("bo105-hover", "/rotor/airfoil/zero_lift_angle_deg", json!(-1.1), "rotor.airfoil.zero_lift_angle_deg", "-1.1", "mean line sets"),
+        (
+            "bo105-hover",
+            "/rotor/airfoil/zero_lift_angle_deg",
+            json!(-1.1),
+            "rotor.airfoil.zero_lift_angle_deg",
+            "-1.1",
+            "mean line sets",
+        ),
         ("bo105-hover", "/operation/rpm", json!(0.0), "operation.rpm", "0", "(0, 20000] rpm"),
         ("bo105-hover", "/operation/axial_speed_m_s", json!(-5.0), "operation.axial_speed_m_s", "-5", "[0, 400) m/s"),
         ("bo105-hover", "/operation/air_density_kg_m3", json!(3.0), "operation.air_density_kg_m3", "3", "(0, 2]"),
-        ("bo105-hover", "/operation/speed_of_sound_m_s", json!(50.0), "operation.speed_of_sound_m_s", "50", "(100, 500]"),
+        (
+            "bo105-hover",
+            "/operation/speed_of_sound_m_s",
+            json!(50.0),
+            "operation.speed_of_sound_m_s",
+            "50",
+            "(100, 500]",
+        ),
         ("bo105-hover", "/operation/collective_deg", json!(85.0), "operation.collective_deg", "85", "[-30, 80] deg"),
-        ("bo105-pitch-2p", "/motion/pitch/0/amplitude_deg", json!(25.0), "motion.pitch[0].amplitude_deg", "25", "[0, 20] deg"),
+        (
+            "bo105-pitch-2p",
+            "/motion/pitch/0/amplitude_deg",
+            json!(25.0),
+            "motion.pitch[0].amplitude_deg",
+            "25",
+            "[0, 20] deg",
+        ),
         ("bo105-pitch-2p", "/motion/pitch/0/per_rev", json!(0.0), "motion.pitch[0].per_rev", "0", "(0, 24] /rev"),
-        ("bo105-flap-2p", "/motion/flap/0/tip_amplitude_m", json!(0.5), "motion.flap[0].tip_amplitude_m", "0.5", "[0, 0.4] m"),
+        (
+            "bo105-flap-2p",
+            "/motion/flap/0/tip_amplitude_m",
+            json!(0.5),
+            "motion.flap[0].tip_amplitude_m",
+            "0.5",
+            "[0, 0.4] m",
+        ),
         ("bo105-hover", "/solver/sections", json!(1), "solver.sections", "1", "[2, 200]"),
         ("bo105-hover", "/solver/chord_probes", json!(0), "solver.chord_probes", "0", "[1, 128]"),
         ("bo105-hover", "/solver/azimuth_step_deg", json!(45.0), "solver.azimuth_step_deg", "45", "(0, 30] deg"),
@@ -145,7 +234,9 @@ fn nan_and_infinity_are_refused_anywhere() {
     r.operation.collective_deg = f64::INFINITY;
     r.motion.pitch[0].phase_deg = f64::NAN;
     let errors = validate(&Case::Rotor(r)).unwrap_err();
-    for (field, value) in [("rotor.airfoil.cd0", "NaN"), ("operation.collective_deg", "inf"), ("motion.pitch[0].phase_deg", "NaN")] {
+    for (field, value) in
+        [("rotor.airfoil.cd0", "NaN"), ("operation.collective_deg", "inf"), ("motion.pitch[0].phase_deg", "NaN")]
+    {
         assert!(
             errors.iter().any(|e| e.field == field && e.value == value && e.message.contains("finite")),
             "no NaN/inf error on {field}: {errors:?}"
@@ -172,8 +263,18 @@ fn every_error_is_reported_at_once() {
 
 #[test]
 fn one_form_of_chord_and_twist() {
-    refused(&edited("bo105-hover", |v| v["rotor"]["chord_table_m"] = json!([[0.5, 0.121], [2.0, 0.121]])), "rotor.chord_m", "", "not both");
-    refused(&edited("bo105-hover", |v| _ = v["rotor"].as_object_mut().unwrap().remove("chord_m")), "rotor.chord_m", "", "chord_table_m");
+    refused(
+        &edited("bo105-hover", |v| v["rotor"]["chord_table_m"] = json!([[0.5, 0.121], [2.0, 0.121]])),
+        "rotor.chord_m",
+        "",
+        "not both",
+    );
+    refused(
+        &edited("bo105-hover", |v| _ = v["rotor"].as_object_mut().unwrap().remove("chord_m")),
+        "rotor.chord_m",
+        "",
+        "chord_table_m",
+    );
     refused(
         &edited("bo105-hover", |v| v["rotor"]["twist_table_deg"] = json!([[0.5, 4.0], [2.0, -2.0]])),
         "rotor.twist_deg_per_m",
@@ -191,7 +292,12 @@ fn one_form_of_chord_and_twist() {
         "only with twist_deg_per_m",
     );
     // A total twist beyond 90°: −70 deg/m over 1.5 m of blade is 105°.
-    refused(&edited("bo105-hover", |v| v["rotor"]["twist_deg_per_m"] = json!(-70.0)), "rotor.twist_deg_per_m", "-70", "= 105.0 deg");
+    refused(
+        &edited("bo105-hover", |v| v["rotor"]["twist_deg_per_m"] = json!(-70.0)),
+        "rotor.twist_deg_per_m",
+        "-70",
+        "= 105.0 deg",
+    );
 }
 
 #[test]
@@ -211,8 +317,18 @@ fn tables_are_sorted_finite_and_cover_the_blade() {
         "increase strictly",
     );
     refused(&with_chord_table(json!([[0.5, 0.121]])), "rotor.chord_table_m", "1 rows", "at least 2 rows");
-    refused(&with_chord_table(json!([[0.8, 0.121], [2.0, 0.121]])), "rotor.chord_table_m[0][0]", "0.8", "without extrapolation");
-    refused(&with_chord_table(json!([[0.5, 0.121], [1.9, 0.121]])), "rotor.chord_table_m[1][0]", "1.9", "without extrapolation");
+    refused(
+        &with_chord_table(json!([[0.8, 0.121], [2.0, 0.121]])),
+        "rotor.chord_table_m[0][0]",
+        "0.8",
+        "without extrapolation",
+    );
+    refused(
+        &with_chord_table(json!([[0.5, 0.121], [1.9, 0.121]])),
+        "rotor.chord_table_m[1][0]",
+        "1.9",
+        "without extrapolation",
+    );
     refused(&with_chord_table(json!([[0.5, 0.121], [2.5, 0.121]])), "rotor.chord_table_m[1][0]", "2.5", "[0, 2] m");
     refused(&with_chord_table(json!([[0.5, 0.121], [2.0, -0.1]])), "rotor.chord_table_m[1][1]", "-0.1", "(0, 1] m");
     // Wing tables run over the half span [0, b/2].
@@ -222,7 +338,12 @@ fn tables_are_sorted_finite_and_cover_the_blade() {
 
 #[test]
 fn settings_of_the_other_kind_are_refused() {
-    refused(&edited("bo105-hover", |v| v["solver"]["time_step_s"] = json!(0.01)), "solver.time_step_s", "0.01", "wing setting");
+    refused(
+        &edited("bo105-hover", |v| v["solver"]["time_step_s"] = json!(0.01)),
+        "solver.time_step_s",
+        "0.01",
+        "wing setting",
+    );
     refused(&edited("bo105-hover", |v| v["solver"]["steps"] = json!(100)), "solver.steps", "100", "wing setting");
     refused(
         &edited("bo105-hover", |v| _ = v["solver"].as_object_mut().unwrap().remove("azimuth_step_deg")),
@@ -230,8 +351,18 @@ fn settings_of_the_other_kind_are_refused() {
         "",
         "required for rotors",
     );
-    refused(&edited("wing-elliptic", |v| v["solver"]["azimuth_step_deg"] = json!(2.5)), "solver.azimuth_step_deg", "2.5", "rotor setting");
-    refused(&edited("wing-elliptic", |v| v["solver"]["wake_revolutions"] = json!(4.0)), "solver.wake_revolutions", "4", "rotor setting");
+    refused(
+        &edited("wing-elliptic", |v| v["solver"]["azimuth_step_deg"] = json!(2.5)),
+        "solver.azimuth_step_deg",
+        "2.5",
+        "rotor setting",
+    );
+    refused(
+        &edited("wing-elliptic", |v| v["solver"]["wake_revolutions"] = json!(4.0)),
+        "solver.wake_revolutions",
+        "4",
+        "rotor setting",
+    );
     refused(
         &edited("wing-elliptic", |v| _ = v["solver"].as_object_mut().unwrap().remove("steps")),
         "solver.steps",
@@ -250,7 +381,12 @@ fn settings_of_the_other_kind_are_refused() {
 #[test]
 fn model_list_and_core_rules() {
     refused(&edited("bo105-hover", |v| v["solver"]["models"] = json!([])), "solver.models", "[]", "at least one model");
-    refused(&edited("bo105-hover", |v| v["solver"]["models"] = json!(["usll", "ll", "usll"])), "solver.models[2]", "usll", "twice");
+    refused(
+        &edited("bo105-hover", |v| v["solver"]["models"] = json!(["usll", "ll", "usll"])),
+        "solver.models[2]",
+        "usll",
+        "twice",
+    );
     // Zero core radius is allowed only without a core model.
     let json = edited("bo105-hover", |v| {
         v["solver"]["core_model"] = json!("none");

@@ -28,7 +28,10 @@ fn free_wake_runs_five_revolutions() {
     let lowest = xyz.chunks(3).map(|p| p[2]).fold(0.0f32, f32::min);
     let pm = prescribed.mean_last_rev.thrust_n;
     let fm = free.mean_last_rev.thrust_n;
-    println!("prescribed mean T {pm:.1} N, free {fm:.1} N ({:+.1}%), lowest wake node z = {lowest:.2} m", 100.0 * (fm / pm - 1.0));
+    println!(
+        "prescribed mean T {pm:.1} N, free {fm:.1} N ({:+.1}%), lowest wake node z = {lowest:.2} m",
+        100.0 * (fm / pm - 1.0)
+    );
     let last_rev = &free.thrust_n[free.thrust_n.len() - 36..];
     let (lo, hi) = last_rev.iter().fold((f64::MAX, f64::MIN), |(a, b), &t| (a.min(t), b.max(t)));
     println!("free wake, last revolution: thrust {lo:.1} … {hi:.1} N");

@@ -23,10 +23,10 @@ fn mean_inflow_follows_momentum_theory() {
     let width = setup.sections().width.clone();
     let r = run_rotor(&c, Model::Usll);
     let (mut num, mut den) = (0.0, 0.0);
-    for j in 0..r.r_m.len() {
-        let v = setup.omega * r.r_m[j] * r.induced_angle_deg[j].to_radians();
-        num += v * r.r_m[j] * width[j];
-        den += r.r_m[j] * width[j];
+    for ((&rj, &eps), &w) in r.r_m.iter().zip(&r.induced_angle_deg).zip(&width) {
+        let v = setup.omega * rj * eps.to_radians();
+        num += v * rj * w;
+        den += rj * w;
     }
     let mean = num / den;
     let t = r.mean_last_rev.thrust_n;

@@ -17,7 +17,8 @@ fn thrust_responds_at_the_excitation_frequency() {
         c.solver.azimuth_step_deg = Some(5.0);
         c.solver.revolutions = Some(4.0);
         c.solver.wake_revolutions = Some(4.0);
-        let excitation = c.motion.pitch.iter().map(|p| p.per_rev).chain(c.motion.flap.iter().map(|f| f.per_rev)).next().unwrap();
+        let excitation =
+            c.motion.pitch.iter().map(|p| p.per_rev).chain(c.motion.flap.iter().map(|f| f.per_rev)).next().unwrap();
         for model in [Model::Usll, Model::Ll] {
             let r = run_rotor(&c, model);
             let per_rev = 72;
@@ -27,7 +28,8 @@ fn thrust_responds_at_the_excitation_frequency() {
                 (a * a + b * b).sqrt()
             };
             let spectrum: Vec<f64> = (1..=8).map(|n| amplitude(n as f64)).collect();
-            let (peak, _) = spectrum.iter().enumerate().fold((0, 0.0), |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc });
+            let (peak, _) =
+                spectrum.iter().enumerate().fold((0, 0.0), |acc, (i, &v)| if v > acc.1 { (i, v) } else { acc });
             let h = &r.harmonics[0];
             println!(
                 "{name} {model:?}: mean T {:.1} N, {} /rev amplitude {:.1} N phase {:.1} deg; spectrum 1-8/rev {:?}",

@@ -24,7 +24,8 @@ fn probe_route_equals_shape_route() {
             for k in [0.05, 0.5, 2.0] {
                 let c = theodorsen(k);
                 // Harmonic downwash samples Ŵ = −(ψ′ + ik ψ) q̂, q̂ = 1.
-                let w: Vec<Complex> = probes.xi.iter().map(|&x| -Complex::new(shape.slope(x), k * shape.value(x))).collect();
+                let w: Vec<Complex> =
+                    probes.xi.iter().map(|&x| -Complex::new(shape.slope(x), k * shape.value(x))).collect();
                 let by_probes = ks.downwash_response(k, c, 1.0, &proj.t_complex(&w), proj.gamma_complex(&w));
                 let by_shape = ks.frequency_response(k, c, 1.0);
                 for m in 0..2 {

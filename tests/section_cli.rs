@@ -27,7 +27,11 @@ fn rows(out: &str) -> Vec<(f64, Complex, Complex)> {
 
 #[test]
 fn time_domain_agrees_with_exact() {
-    for (motion, flags) in [(Motion::Pitch { axis: -0.5 }, "--motion pitch"), (Motion::Pitch { axis: 0.2 }, "--motion pitch --axis 0.2"), (Motion::Plunge, "--motion plunge")] {
+    for (motion, flags) in [
+        (Motion::Pitch { axis: -0.5 }, "--motion pitch"),
+        (Motion::Pitch { axis: 0.2 }, "--motion pitch --axis 0.2"),
+        (Motion::Plunge, "--motion plunge"),
+    ] {
         let td = run(&args(&format!("section {flags} --k 0.05,0.1,0.5"))).unwrap();
         let ex = run(&args(&format!("section {flags} --k 0.05,0.1,0.5 --exact"))).unwrap();
         let v: serde_json::Value = serde_json::from_str(&td).unwrap();
@@ -38,7 +42,10 @@ fn time_domain_agrees_with_exact() {
             let (re, im) = RationalFit::jones_theodorsen().response(k);
             let dc = closed_form(motion, k, Complex::new(re, im) - theodorsen(k), Complex::default());
             assert!((cl_t - cl_e).abs() < dc.cl.abs() + 2e-3 * cl_e.abs(), "{flags} k={k}: {cl_t:?} vs {cl_e:?}");
-            assert!((cm_t - cm_e).abs() < 2e-3 * cm_e.abs().max(0.1 * cl_e.abs()), "{flags} k={k}: {cm_t:?} vs {cm_e:?}");
+            assert!(
+                (cm_t - cm_e).abs() < 2e-3 * cm_e.abs().max(0.1 * cl_e.abs()),
+                "{flags} k={k}: {cm_t:?} vs {cm_e:?}"
+            );
         }
     }
 }

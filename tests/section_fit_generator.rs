@@ -25,8 +25,9 @@ fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Vec<f64> {
         b.swap(c, p);
         for r in c + 1..n {
             let f = a[r][c] / a[c][c];
-            for cc in c..n {
-                a[r][cc] -= f * a[c][cc];
+            let (pivot_rows, rest) = a.split_at_mut(r);
+            for (x, &y) in rest[0][c..].iter_mut().zip(&pivot_rows[c][c..]) {
+                *x -= f * y;
             }
             b[r] -= f * b[c];
         }
@@ -160,7 +161,9 @@ fn search(name: &str, n: usize, direct: f64, exact: &dyn Fn(f64) -> Complex, sta
     let mut poles: Vec<f64> = lp.iter().map(|l| -libm::exp(*l)).collect();
     poles.sort_by(|a, b| b.total_cmp(a));
     let (r, rel, abs) = fit(&poles, direct, exact);
-    println!("{name}: direct {direct}\n  poles {poles:?}\n  residues {r:?}\n  max rel err {rel:.4e}, max abs err {abs:.4e}");
+    println!(
+        "{name}: direct {direct}\n  poles {poles:?}\n  residues {r:?}\n  max rel err {rel:.4e}, max abs err {abs:.4e}"
+    );
 }
 
 #[test]
@@ -192,7 +195,9 @@ fn c_minimax_objective(x: &[f64]) -> f64 {
     let r2 = -p2 * (0.5 + r1 / p1);
     let mut worst: f64 = 0.0;
     for &k in &grid() {
-        let f = Complex::new(0.5, 0.0) + Complex::new(r1, 0.0) / Complex::new(-p1, k) + Complex::new(r2, 0.0) / Complex::new(-p2, k);
+        let f = Complex::new(0.5, 0.0)
+            + Complex::new(r1, 0.0) / Complex::new(-p1, k)
+            + Complex::new(r2, 0.0) / Complex::new(-p2, k);
         let e = theodorsen(k);
         worst = worst.max((f - e).abs() / e.abs());
     }

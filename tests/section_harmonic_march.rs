@@ -33,7 +33,8 @@ fn march_reproduces_theodorsen() {
             let exact = theodorsen_exact(motion, k);
             // The fit's error propagated: the same closed form with the error of C (and H).
             let dc = closed_form(motion, k, c_fit - theodorsen(k), Complex::default());
-            let dcirc = (model.circulation - closed_form(motion, k, theodorsen(k), kutta_joukowski(k)).circulation).abs();
+            let dcirc =
+                (model.circulation - closed_form(motion, k, theodorsen(k), kutta_joukowski(k)).circulation).abs();
             let rel = |a: Complex, b: Complex| (a - b).abs() / b.abs();
             println!(
                 "{motion:?} k={k}: CL td {:.5}{:+.5}i exact {:.5}{:+.5}i (rel {:.2e}); CM td {:.5}{:+.5}i exact {:.5}{:+.5}i (rel {:.2e})",
@@ -62,7 +63,10 @@ fn march_reproduces_theodorsen() {
 fn march_with_fitted_c_within_two_percent() {
     // With the crate's 2-pole minimax C fit (max |ΔC|/|C| = 1.58% on [0, 3]) the marched
     // lift meets the 2% aim; the moment about the quarter chord does not depend on C.
-    let fits = SectionFits { lift_deficiency: ullt::section::time_domain::RationalFit::fitted_theodorsen(), ..SectionFits::default() };
+    let fits = SectionFits {
+        lift_deficiency: ullt::section::time_domain::RationalFit::fitted_theodorsen(),
+        ..SectionFits::default()
+    };
     let mut worst: f64 = 0.0;
     for motion in [Motion::Pitch { axis: -0.5 }, Motion::Pitch { axis: 0.3 }, Motion::Plunge] {
         for k in KS {

@@ -4,12 +4,12 @@
 //! plunge, k from 0.01 to 2, to 1e-9 (both are exact for this motion; the difference is
 //! quadrature rounding).
 
+use std::f64::consts::PI;
 use ullt::section::complex::Complex;
 use ullt::section::kussner_schwarz::{KussnerSchwarz, Shape};
 use ullt::section::kutta_joukowski::kutta_joukowski;
 use ullt::section::response::{kussner_schwarz, theodorsen_exact, Motion};
 use ullt::section::theodorsen::theodorsen;
-use std::f64::consts::PI;
 
 const KS: [f64; 9] = [0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 1.0, 1.5, 2.0];
 
@@ -39,7 +39,12 @@ fn matrices_of_rigid_shapes() {
     // Closed forms: heave g = π/2, l = −1 (ψ = 1: Q = −q′), pitch about ξ0: g = (π/2)(ξ0 + ½),
     // h = 1 (Q = α), l = ξ0 − ½ ... with ψ = −(ξ − ξ0): l = (1/π)∫(1+cosθ)(cosθ − ξ0)dθ = ½ − ξ0.
     let a = 0.3;
-    let ks = KussnerSchwarz::new(&[Shape::Heave, Shape::Pitch { axis: a }], &[Shape::Heave, Shape::Pitch { axis: a }], 3, 64);
+    let ks = KussnerSchwarz::new(
+        &[Shape::Heave, Shape::Pitch { axis: a }],
+        &[Shape::Heave, Shape::Pitch { axis: a }],
+        3,
+        64,
+    );
     let tol = 1e-13;
     assert!((ks.g[0] - PI / 2.0).abs() < tol && (ks.g[1] - PI / 2.0 * (a + 0.5)).abs() < tol);
     assert!(ks.h[0].abs() < tol && (ks.h[1] - 1.0).abs() < tol);

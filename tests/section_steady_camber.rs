@@ -64,7 +64,12 @@ fn kussner_schwarz_steady_lift_is_two_pi_alpha_minus_alpha_l0() {
     use ullt::section::kussner_schwarz::{KussnerSchwarz, Shape, DEFAULT_QUADRATURE};
     for name in ["naca2412", "naca23012"] {
         let line = MeanLine::from_name(name).unwrap();
-        let ks = KussnerSchwarz::new(&[Shape::Pitch { axis: -0.5 }, Shape::Camber(line)], &[Shape::Heave], 8, DEFAULT_QUADRATURE);
+        let ks = KussnerSchwarz::new(
+            &[Shape::Pitch { axis: -0.5 }, Shape::Camber(line)],
+            &[Shape::Heave],
+            8,
+            DEFAULT_QUADRATURE,
+        );
         let f = ks.frequency_response(0.0, Complex::new(1.0, 0.0), 1.0);
         let alpha = 3f64.to_radians();
         let cl = f[0][0].re * alpha + f[0][1].re * 1.0;

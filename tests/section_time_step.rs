@@ -3,10 +3,10 @@
 //! and from 32 steps per period at high k; and the march stays stable and within 2% of
 //! the fine answer at Δτ = 2.
 
+use std::f64::consts::PI;
 use ullt::section::complex::Complex;
 use ullt::section::response::{march, Coefficients, MarchSettings, Motion};
 use ullt::section::time_domain::SectionFits;
-use std::f64::consts::PI;
 
 fn run(motion: Motion, k: f64, dtau: f64) -> Coefficients {
     let s = MarchSettings { max_dtau: dtau, min_steps_per_period: 1, ..MarchSettings::default() };
@@ -19,7 +19,14 @@ fn rel(a: Complex, b: Complex) -> f64 {
 
 #[test]
 fn halving_the_step_changes_less_than_half_a_percent() {
-    let cases: Vec<(f64, f64)> = vec![(0.05, 1.0), (0.1, 1.0), (0.2, 0.5), (0.5, 2.0 * PI / 0.5 / 32.0), (1.0, 2.0 * PI / 32.0), (2.0, PI / 32.0)];
+    let cases: Vec<(f64, f64)> = vec![
+        (0.05, 1.0),
+        (0.1, 1.0),
+        (0.2, 0.5),
+        (0.5, 2.0 * PI / 0.5 / 32.0),
+        (1.0, 2.0 * PI / 32.0),
+        (2.0, PI / 32.0),
+    ];
     for motion in [Motion::Pitch { axis: -0.5 }, Motion::Plunge] {
         for &(k, dtau) in &cases {
             let a = run(motion, k, dtau);

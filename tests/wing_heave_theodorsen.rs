@@ -38,7 +38,7 @@ fn midspan_error(aspect_ratio: f64, model: Model) -> (f64, f64) {
         dt,
         tolerance: 1e-9,
         max_iterations: 20,
-        core_model: c.solver.core_model,
+        core_model: ullt::wake::biot_savart::CoreModel::Vatistas, // the preset's core
         core_radius: c.solver.core_radius_chords * c.wing.root_chord_m,
         free_wake: false,
         max_rows: usize::MAX,

@@ -23,7 +23,11 @@ fn impulsive_start_approaches_steady() {
         let r = run_wing(&case, model);
         let cl = &r.cl;
         let first = cl[0] / two_d;
-        println!("{model:?}: C_L(first step)/2πα = {first:.3}, C_L(60 chords) = {:.5}, final {:.5}", cl[239], cl[cl.len() - 1]);
+        println!(
+            "{model:?}: C_L(first step)/2πα = {first:.3}, C_L(60 chords) = {:.5}, final {:.5}",
+            cl[239],
+            cl[cl.len() - 1]
+        );
         if model == Model::Usll {
             assert!((0.40..0.62).contains(&first), "{model:?} first {first}");
         } else {

@@ -33,7 +33,6 @@
 //! to hit a measured value.
 
 use super::schema::*;
-use crate::wake::biot_savart::CoreModel;
 
 /// A named built-in case.
 #[derive(Clone, Debug, PartialEq)]
@@ -210,7 +209,11 @@ fn wing_heave() -> Case {
         },
         operation: WingOperation { freestream_m_s, alpha_deg: 0.0, air_density_kg_m3: ISA_SEA_LEVEL_DENSITY },
         motion: WingMotion {
-            heave: vec![HeaveHarmonic { amplitude_m: 0.01 * span_m, frequency_hz: omega / (2.0 * std::f64::consts::PI), phase_deg: 0.0 }],
+            heave: vec![HeaveHarmonic {
+                amplitude_m: 0.01 * span_m,
+                frequency_hz: omega / (2.0 * std::f64::consts::PI),
+                phase_deg: 0.0,
+            }],
             pitch: vec![],
         },
         solver: wing_solver(period_s / 80.0, 480),

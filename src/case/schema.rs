@@ -5,7 +5,6 @@
 //! Unknown fields are rejected (`deny_unknown_fields`); optional fields have the default
 //! written next to them. Range checks live in [`super::validate`].
 
-use crate::wake::biot_savart::CoreModel;
 use serde::{Deserialize, Serialize};
 
 /// The schema version this engine reads and writes.
@@ -64,6 +63,21 @@ pub enum WakeKind {
     Prescribed,
     /// Free: freestream plus the wake's own induced velocity.
     Free,
+}
+
+/// The vortex core model of every wake filament (the engine's `wake::biot_savart::CoreModel`,
+/// named here so that the file contract does not depend on the engine's types).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CoreModel {
+    /// Singular line vortex (with a tiny cut-off), for checks against closed forms.
+    None,
+    /// Rankine: solid-body rotation inside the core.
+    Rankine,
+    /// Vatistas n = 2 (the usual rotor choice).
+    Vatistas,
+    /// Lamb-Oseen.
+    LambOseen,
 }
 
 /// Chord probe spacing (see `section::chord`).

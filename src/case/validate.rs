@@ -34,7 +34,6 @@
 
 use super::schema::*;
 use crate::section::mean_line::MeanLine;
-use crate::wake::biot_savart::CoreModel;
 use std::fmt;
 
 // ---------------------------------------------------------------------------------------
@@ -234,7 +233,8 @@ const TABLE_END_SLACK: f64 = 1e-9;
 /// error's line and column, and whose `message` keeps serde_json's text (with the line
 /// and column).
 pub fn parse_case(json: &str) -> Result<Case, Vec<CaseError>> {
-    let value: serde_json::Value = serde_json::from_str(json).map_err(|e| vec![CaseError::new("json", "", e.to_string())])?;
+    let value: serde_json::Value =
+        serde_json::from_str(json).map_err(|e| vec![CaseError::new("json", "", e.to_string())])?;
     let obj = value.as_object().ok_or_else(|| vec![CaseError::new("json", "", "a case must be a JSON object")])?;
 
     match obj.get("schema_version") {
@@ -582,7 +582,11 @@ impl Checker {
 
     fn schema_version(&mut self, v: u32) {
         if v != SCHEMA_VERSION {
-            self.err("schema_version", v.to_string(), format!("this engine reads schema_version {SCHEMA_VERSION} only"));
+            self.err(
+                "schema_version",
+                v.to_string(),
+                format!("this engine reads schema_version {SCHEMA_VERSION} only"),
+            );
         }
     }
 
@@ -612,7 +616,11 @@ impl Checker {
                 self.err(
                     format!("{f}[0]"),
                     fmt_f64(row[0]),
-                    format!("r must increase strictly down the table (row {} has r = {})", i - 1, fmt_f64(rows[i - 1][0])),
+                    format!(
+                        "r must increase strictly down the table (row {} has r = {})",
+                        i - 1,
+                        fmt_f64(rows[i - 1][0])
+                    ),
                 );
                 all_ok = false;
             }
@@ -700,8 +708,12 @@ impl Checker {
 
         // Twist: one form.
         match (&r.twist_deg_per_m, &r.twist_table_deg) {
-            (Some(_), Some(_)) => self.err("rotor.twist_deg_per_m", "", "give twist_deg_per_m or twist_table_deg, not both"),
-            (None, None) => self.err("rotor.twist_deg_per_m", "", "missing: give twist_deg_per_m (linear) or twist_table_deg"),
+            (Some(_), Some(_)) => {
+                self.err("rotor.twist_deg_per_m", "", "give twist_deg_per_m or twist_table_deg, not both")
+            }
+            (None, None) => {
+                self.err("rotor.twist_deg_per_m", "", "missing: give twist_deg_per_m (linear) or twist_table_deg")
+            }
             (Some(rate), None) => {
                 if self.finite("rotor.twist_deg_per_m", *rate) && usable {
                     let total = rate.abs() * (big_r - r.root_cutout_m);
@@ -843,7 +855,10 @@ impl Checker {
                 self.err(
                     "solver.azimuth_step_deg",
                     fmt_f64(step),
-                    format!("must divide a revolution into whole steps (360/{} = {per_rev:.3}); e.g. 1, 2, 2.5, 3, 5", fmt_f64(step)),
+                    format!(
+                        "must divide a revolution into whole steps (360/{} = {per_rev:.3}); e.g. 1, 2, 2.5, 3, 5",
+                        fmt_f64(step)
+                    ),
                 );
             }
         }
@@ -879,7 +894,11 @@ impl Checker {
             None => self.err("solver.steps", "", format!("required for wings: {STEPS}")),
         }
         if let Some(v) = s.far_wake_coarsening {
-            self.err("solver.far_wake_coarsening", v.to_string(), "a rotor setting; a wing keeps its whole wake at full resolution");
+            self.err(
+                "solver.far_wake_coarsening",
+                v.to_string(),
+                "a rotor setting; a wing keeps its whole wake at full resolution",
+            );
         }
         if let Some(n) = s.wake_rows {
             self.int("solver.wake_rows", n, STEPS);
@@ -911,7 +930,14 @@ impl Checker {
         if let Some(t) = &w.chord_table_m {
             if span_ok {
                 let half = 0.5 * w.span_m;
-                self.table("wing.chord_table_m", t, 0.0, half, "the half span", Interval::open_closed(0.0, w.span_m, "m"));
+                self.table(
+                    "wing.chord_table_m",
+                    t,
+                    0.0,
+                    half,
+                    "the half span",
+                    Interval::open_closed(0.0, w.span_m, "m"),
+                );
             }
         }
         self.real("wing.pitch_axis_chord_fraction", w.pitch_axis_chord_fraction, PITCH_AXIS_CHORD_FRACTION);

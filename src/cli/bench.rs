@@ -258,7 +258,9 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
         match a.as_str() {
             "--quick" => quick = true,
             "--json" => json = true,
-            "--json-out" => json_out = Some(it.next().ok_or_else(|| CliError::usage("--json-out needs a file name"))?.clone()),
+            "--json-out" => {
+                json_out = Some(it.next().ok_or_else(|| CliError::usage("--json-out needs a file name"))?.clone())
+            }
             s => return Err(CliError::usage(format!("unknown argument '{s}' for bench (usage: {USAGE})"))),
         }
     }
@@ -390,7 +392,11 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
     }
     for c in &cases {
         let r = cost_ratio(c);
-        s.push_str(&format!("  {:<15} USLL <= {TARGET_USLL_OVER_LL} x LL: {r:.3} {}\n", c.name, verdict(r <= TARGET_USLL_OVER_LL)));
+        s.push_str(&format!(
+            "  {:<15} USLL <= {TARGET_USLL_OVER_LL} x LL: {r:.3} {}\n",
+            c.name,
+            verdict(r <= TARGET_USLL_OVER_LL)
+        ));
     }
     if quick {
         s.push_str("  (QUICK cases: the targets apply to the full presets)\n");

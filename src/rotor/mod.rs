@@ -189,7 +189,12 @@ impl RotorSetup {
             chord_nodes,
             chord,
             pitch,
-            pitch_harmonics: case.motion.pitch.iter().map(|p| harm(p.amplitude_deg * deg, p.per_rev, p.phase_deg)).collect(),
+            pitch_harmonics: case
+                .motion
+                .pitch
+                .iter()
+                .map(|p| harm(p.amplitude_deg * deg, p.per_rev, p.phase_deg))
+                .collect(),
             flap_harmonics: case.motion.flap.iter().map(|f| harm(f.tip_amplitude_m, f.per_rev, f.phase_deg)).collect(),
             pitch_axis,
             zero_lift_angle,

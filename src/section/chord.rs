@@ -140,9 +140,17 @@ fn piecewise_linear_weights(nodes: &[f64], rho: impl Fn(f64) -> f64) -> Vec<f64>
                 let hat = if n == 1 {
                     1.0
                 } else if x <= nodes[0] {
-                    if k == 0 { 1.0 } else { 0.0 }
+                    if k == 0 {
+                        1.0
+                    } else {
+                        0.0
+                    }
                 } else if x >= nodes[n - 1] {
-                    if k == n - 1 { 1.0 } else { 0.0 }
+                    if k == n - 1 {
+                        1.0
+                    } else {
+                        0.0
+                    }
                 } else {
                     let left = k.checked_sub(1).map(|j| nodes[j]);
                     let right = nodes.get(k + 1).copied();

@@ -202,9 +202,13 @@ impl KussnerSchwarz {
     pub fn loads(&self, cq: f64, beta: f64, q: &[f64], dq: &[f64], ddq: &[f64], t: &[f64], dt: &[f64]) -> Vec<f64> {
         // P = A q + B q′ + t, P′ = A q′ + B q″ + t′.
         let np = self.n_terms + 1;
-        let p: Vec<f64> = (0..np).map(|n| dot(&self.a[n], q) + dot(&self.b[n], dq) + t.get(n).copied().unwrap_or(0.0)).collect();
-        let dp: Vec<f64> = (0..np).map(|n| dot(&self.a[n], dq) + dot(&self.b[n], ddq) + dt.get(n).copied().unwrap_or(0.0)).collect();
-        (0..self.g.len()).map(|m| 4.0 * beta * self.g[m] * cq + 2.0 * (dot(&self.c[m], &dp) + dot(&self.d[m], &p))).collect()
+        let p: Vec<f64> =
+            (0..np).map(|n| dot(&self.a[n], q) + dot(&self.b[n], dq) + t.get(n).copied().unwrap_or(0.0)).collect();
+        let dp: Vec<f64> =
+            (0..np).map(|n| dot(&self.a[n], dq) + dot(&self.b[n], ddq) + dt.get(n).copied().unwrap_or(0.0)).collect();
+        (0..self.g.len())
+            .map(|m| 4.0 * beta * self.g[m] * cq + 2.0 * (dot(&self.c[m], &dp) + dot(&self.d[m], &p)))
+            .collect()
     }
 
     /// Frequency response `F̂[m][r]` per unit `q̂_r` at reduced frequency `k` with lift

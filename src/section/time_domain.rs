@@ -152,12 +152,12 @@ fn phi(z: f64) -> (f64, f64) {
 #[inline]
 fn advance_stage(fit: &RationalFit, states: &mut [f64; MAX_POLES], h: f64, u0: f64, u1: f64) -> f64 {
     let mut y = fit.direct * u1;
-    for i in 0..fit.n {
-        let z = fit.poles[i] * h;
+    for ((x, &pole), &residue) in states.iter_mut().zip(&fit.poles).zip(&fit.residues).take(fit.n) {
+        let z = pole * h;
         let (p1, p2) = phi(z);
         let e = libm::exp(z);
-        states[i] = e * states[i] + h * (p1 - p2) * u0 + h * p2 * u1;
-        y += fit.residues[i] * states[i];
+        *x = e * *x + h * (p1 - p2) * u0 + h * p2 * u1;
+        y += residue * *x;
     }
     y
 }

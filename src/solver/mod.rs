@@ -328,7 +328,15 @@ impl<S: LiftingSystem> Solver<S> {
             for r in &images[1..] {
                 on_chord.iter_mut().for_each(|u| *u = DVec3::ZERO);
                 let rt = r.transpose();
-                biot_savart::induced_on_chord(rt * pose.mid[j], rt * half, &self.probes.xi, &trailed, cm, far, &mut on_chord);
+                biot_savart::induced_on_chord(
+                    rt * pose.mid[j],
+                    rt * half,
+                    &self.probes.xi,
+                    &trailed,
+                    cm,
+                    far,
+                    &mut on_chord,
+                );
                 for k in 0..nc {
                     w_old[j * nc + k] += (*r * on_chord[k]).dot(pose.n_hat[j]) / v;
                 }
@@ -394,7 +402,11 @@ impl<S: LiftingSystem> Solver<S> {
                 scale = scale.max(gamma[j].abs());
             }
             if let Some(j) = gamma.iter().position(|g| !g.is_finite()) {
-                return Err(SolverError { step: step_no, section: j, message: "bound circulation is not finite".into() });
+                return Err(SolverError {
+                    step: step_no,
+                    section: j,
+                    message: "bound circulation is not finite".into(),
+                });
             }
             let norm = if scale > 0.0 { change / scale } else { change };
             if norm < self.num.tolerance {

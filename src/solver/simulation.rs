@@ -34,7 +34,13 @@ pub struct Simulation {
     error: Option<SolverError>,
 }
 
-fn numerics(solver: &crate::case::SolverSettings, dt: f64, max_rows: usize, fine_rows: usize, mean_chord: f64) -> Numerics {
+fn numerics(
+    solver: &crate::case::SolverSettings,
+    dt: f64,
+    max_rows: usize,
+    fine_rows: usize,
+    mean_chord: f64,
+) -> Numerics {
     let spacing = match solver.probe_spacing {
         ProbeSpacingSpec::GaussJacobi => ProbeSpacing::GaussJacobi,
         ProbeSpacingSpec::Uniform => ProbeSpacing::Uniform,
@@ -43,7 +49,12 @@ fn numerics(solver: &crate::case::SolverSettings, dt: f64, max_rows: usize, fine
         dt,
         tolerance: solver.tolerance,
         max_iterations: solver.max_iterations,
-        core_model: solver.core_model,
+        core_model: match solver.core_model {
+            crate::case::CoreModel::None => crate::wake::biot_savart::CoreModel::None,
+            crate::case::CoreModel::Rankine => crate::wake::biot_savart::CoreModel::Rankine,
+            crate::case::CoreModel::Vatistas => crate::wake::biot_savart::CoreModel::Vatistas,
+            crate::case::CoreModel::LambOseen => crate::wake::biot_savart::CoreModel::LambOseen,
+        },
         core_radius: solver.core_radius_chords * mean_chord,
         free_wake: solver.wake == WakeKind::Free,
         max_rows: max_rows.max(1),
@@ -68,7 +79,10 @@ impl Simulation {
         let total = (case.solver.revolutions.unwrap_or(5.0) * spr as f64).round() as usize;
         let rows = (case.solver.wake_revolutions.unwrap_or(4.0) * spr as f64).round() as usize;
         let mean_chord = setup.chord.iter().sum::<f64>() / setup.chord.len() as f64;
-        let fine = match case.solver.far_wake_coarsening { Some(false) => usize::MAX, _ => spr };
+        let fine = match case.solver.far_wake_coarsening {
+            Some(false) => usize::MAX,
+            _ => spr,
+        };
         let num = numerics(&case.solver, dt, rows, fine, mean_chord);
         let rho = setup.rho;
         Ok(Self {
@@ -237,17 +251,18 @@ impl Simulation {
                 let last = (from..n).len().max(1) as f64;
                 let mean = |v: &[f64]| v[from..].iter().sum::<f64>() / last;
                 let azimuth: Vec<f64> = h.time_s.iter().map(|t| omega * t).collect();
-                let mut per_revs: Vec<f64> = sys.pitch_harmonics.iter().chain(&sys.flap_harmonics).map(|h| h.per_rev).collect();
+                let mut per_revs: Vec<f64> =
+                    sys.pitch_harmonics.iter().chain(&sys.flap_harmonics).map(|h| h.per_rev).collect();
                 per_revs.sort_by(f64::total_cmp);
                 per_revs.dedup();
                 let harmonics = per_revs
                     .iter()
                     .map(|&nr| {
                         let (mut a, mut b) = (0.0, 0.0);
-                        for i in from..n {
-                            let arg = nr * azimuth[i];
-                            a += h.force[i] * libm::sin(arg);
-                            b += h.force[i] * libm::cos(arg);
+                        for (&psi, &f) in azimuth[from..n].iter().zip(&h.force[from..n]) {
+                            let arg = nr * psi;
+                            a += f * libm::sin(arg);
+                            b += f * libm::cos(arg);
                         }
                         a *= 2.0 / last;
                         b *= 2.0 / last;

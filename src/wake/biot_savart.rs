@@ -33,8 +33,7 @@ pub const SINGULAR_CUTOFF: f64 = 1e-12;
 pub const LAMB_OSEEN_ALPHA: f64 = 1.256_43;
 
 /// The vortex core model (a closed set).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CoreModel {
     /// Singular line vortex with a small cut-off (for tests against closed forms).
     None,
@@ -194,7 +193,16 @@ impl Segments {
 
     /// Removes every segment, keeping the allocations.
     pub fn clear(&mut self) {
-        for v in [&mut self.ax, &mut self.ay, &mut self.az, &mut self.bx, &mut self.by, &mut self.bz, &mut self.gamma, &mut self.rc] {
+        for v in [
+            &mut self.ax,
+            &mut self.ay,
+            &mut self.az,
+            &mut self.bx,
+            &mut self.by,
+            &mut self.bz,
+            &mut self.gamma,
+            &mut self.rc,
+        ] {
             v.clear();
         }
         self.terms.clear();
@@ -250,7 +258,15 @@ pub fn induced_velocity_many(points: &[DVec3], segs: &Segments, model: CoreModel
 /// are evaluated at `ξ = ±1/2` only and interpolated linearly, which errs by
 /// `O((b/d)²)` of their contribution (< 1% at `d = 3c`); nearer ones are evaluated at every
 /// probe. Sums run in segment order, so the result is deterministic.
-pub fn induced_on_chord(mid: DVec3, half_chord: DVec3, xi: &[f64], segs: &Segments, model: CoreModel, far: f64, out: &mut [DVec3]) {
+pub fn induced_on_chord(
+    mid: DVec3,
+    half_chord: DVec3,
+    xi: &[f64],
+    segs: &Segments,
+    model: CoreModel,
+    far: f64,
+    out: &mut [DVec3],
+) {
     let far2 = far * far;
     let p_lo = mid - half_chord * 0.5;
     let p_hi = mid + half_chord * 0.5;

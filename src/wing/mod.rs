@@ -92,13 +92,23 @@ impl WingSetup {
                 .motion
                 .heave
                 .iter()
-                .map(|h| Harmonic { amplitude: h.amplitude_m, omega: hz(h.frequency_hz), phase: h.phase_deg * deg, per_rev: 0.0 })
+                .map(|h| Harmonic {
+                    amplitude: h.amplitude_m,
+                    omega: hz(h.frequency_hz),
+                    phase: h.phase_deg * deg,
+                    per_rev: 0.0,
+                })
                 .collect(),
             pitch: case
                 .motion
                 .pitch
                 .iter()
-                .map(|h| Harmonic { amplitude: h.amplitude_deg * deg, omega: hz(h.frequency_hz), phase: h.phase_deg * deg, per_rev: 0.0 })
+                .map(|h| Harmonic {
+                    amplitude: h.amplitude_deg * deg,
+                    omega: hz(h.frequency_hz),
+                    phase: h.phase_deg * deg,
+                    per_rev: 0.0,
+                })
                 .collect(),
             consts,
             images: vec![DMat3::IDENTITY],
@@ -134,9 +144,8 @@ impl LiftingSystem for WingSetup {
         pose.t_hat = vec![DVec3::X; n];
         pose.n_hat = vec![DVec3::Z; n];
         let u = self.speed;
-        pose.q_kin = (0..n)
-            .map(|j| self.alpha + th - h_d / u + (0.5 - a) * self.consts.semichord[j] * th_d / u)
-            .collect();
+        pose.q_kin =
+            (0..n).map(|j| self.alpha + th - h_d / u + (0.5 - a) * self.consts.semichord[j] * th_d / u).collect();
         pose.di_kin_dt =
             (0..n).map(|j| 0.5 * PI * (th_d - h_dd / u - a * self.consts.semichord[j] * th_dd / u)).collect();
     }
