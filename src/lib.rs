@@ -13,20 +13,36 @@
 //!    transfer function `H(k)` (seed Eq. 20–22) turns that lift into bound circulation.
 //!    Both are state-space models in the section's own time `τ = t V / b`.
 //! 2. **Wake** ([`wake`]): a vortex lattice of trailed and shed filaments, released every
-//!    step from the blades' trailing edges, convected with a prescribed helix or freely;
-//!    regularized Biot-Savart kernels give the induced velocity.
+//!    step from the blades' trailing edges and moved by a wake model (a prescribed helix
+//!    or the free wake); regularized Biot-Savart kernels give the induced velocity.
 //! 3. **Solver** ([`solver`]): the time step of seed Fig. 1 — induced velocity of the old
 //!    wake, sectional loads, bound circulation, new wake row, correction, repeat — for a
 //!    fixed wing ([`wing`]) or a rotor ([`rotor`]), with USLL and LL behind one interface.
 //!
-//! Input and output live at the edges: [`case`] (JSON case and result files, presets,
-//! validation), [`cli`] (the `ullt` command line) and `wasm` (the browser binding).
+//! ## Layers
+//!
+//! Each layer uses only those above it in this list (below it in the stack); none imports
+//! a higher one:
+//!
+//! 1. [`section`] — 2D sectional theory; [`wake`] — kernels, lattice, wake models;
+//!    [`motion`] — harmonic motions and spanwise tables (plain numbers).
+//! 2. [`solver`] — the seed Fig. 1 step, generic over a [`solver::LiftingSystem`], a
+//!    [`solver::SectionModel`] and a [`wake::model::WakeModel`].
+//! 3. [`rotor`], [`wing`] — geometry and kinematics; they implement `LiftingSystem`.
+//! 4. [`case`] — the JSON file contract (schema, validation, presets, result files); it
+//!    knows no engine types (it maps its own enums) and uses only `section::mean_line`,
+//!    to accept exactly the mean-line names the section model reads.
+//! 5. [`driver`] — case → setup → solver → result: the one place that knows both the
+//!    file contract and the engine.
+//! 6. [`cli`] (the `ullt` command line) and `wasm` (the browser binding): I/O only.
 //!
 //! Units are SI and angles radians inside the engine; degrees, rpm and knots appear only in
-//! case files, converted once in [`case`].
+//! case files, converted once in [`driver::setup`].
 
 pub mod case;
 pub mod cli;
+pub mod driver;
+pub mod motion;
 pub mod rotor;
 pub mod section;
 pub mod solver;

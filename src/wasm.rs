@@ -1,11 +1,14 @@
 //! The browser binding: the only file that knows wasm-bindgen. Cases and results cross as
 //! JSON text, wake geometry as `Float32Array`s; the engine underneath is the same code as
 //! the native build, so a run in the browser gives the native run's numbers.
+//!
+//! Layer rule: a top layer, beside `cli`; it talks to the run driver and the case files,
+//! and borrows `cli::bench`'s Biot-Savart workload so that both builds time the same sums.
 
 use crate::case::presets;
 use crate::case::validate::{parse_case, validate};
 use crate::case::Model;
-use crate::solver::simulation::Simulation as EngineSimulation;
+use crate::driver::Simulation as EngineSimulation;
 use wasm_bindgen::prelude::*;
 
 /// The engine version.

@@ -17,7 +17,7 @@ use ullt::case::Case;
 #[test]
 fn bo105_hover_usll_equals_ll() {
     let case = Case::Rotor(rotor_preset("bo105-hover"));
-    let (result, error) = ullt::cli::run::run_case(&case).unwrap();
+    let (result, error) = ullt::driver::run_case(&case).unwrap();
     assert!(error.is_none());
     let mean = |k: &str| match &result.models[k] {
         ModelResult::Rotor(r) => (r.mean_last_rev.thrust_n, r.mean_last_rev.torque_nm),

@@ -7,7 +7,7 @@
 mod common;
 use common::*;
 use ullt::case::{Case, Model, WakeKind};
-use ullt::solver::simulation::Simulation;
+use ullt::driver::Simulation;
 
 #[test]
 fn free_wake_runs_five_revolutions() {

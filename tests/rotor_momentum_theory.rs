@@ -19,7 +19,7 @@ fn mean_inflow_follows_momentum_theory() {
     c.solver.azimuth_step_deg = Some(5.0);
     c.solver.revolutions = Some(12.0);
     c.solver.wake_revolutions = Some(12.0);
-    let setup = ullt::rotor::RotorSetup::from_case(&c).unwrap();
+    let setup = ullt::driver::setup::rotor(&c).unwrap();
     let width = setup.sections().width.clone();
     let r = run_rotor(&c, Model::Usll);
     let (mut num, mut den) = (0.0, 0.0);

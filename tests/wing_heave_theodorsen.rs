@@ -9,10 +9,10 @@ mod common;
 use common::*;
 use std::f64::consts::PI;
 use ullt::case::{Model, Planform};
+use ullt::driver::setup;
 use ullt::section::chord::{ChordProbes, ProbeSpacing};
 use ullt::section::response::{theodorsen_exact, Motion};
 use ullt::solver::{Numerics, Solver};
-use ullt::wing::WingSetup;
 
 /// Mid-span sectional lift first harmonic relative to Theodorsen: (magnitude ratio − 1,
 /// phase difference in degrees).
@@ -31,21 +31,21 @@ fn midspan_error(aspect_ratio: f64, model: Model) -> (f64, f64) {
     let (per_period, periods) = (48usize, 8usize);
     let dt = 2.0 * PI / omega / per_period as f64;
     c.solver.sections = 24;
-    let setup = WingSetup::from_case(&c).unwrap();
+    let wing = setup::wing(&c);
     let mid = c.solver.sections as usize / 2;
-    let rho = setup.rho;
+    let rho = wing.rho;
     let num = Numerics {
         dt,
         tolerance: 1e-9,
         max_iterations: 20,
-        core_model: ullt::wake::biot_savart::CoreModel::Vatistas, // the preset's core
+        core_model: setup::core_model(c.solver.core_model),
         core_radius: c.solver.core_radius_chords * c.wing.root_chord_m,
-        free_wake: false,
         max_rows: usize::MAX,
         fine_rows: usize::MAX,
         probes: ChordProbes::new(4, ProbeSpacing::GaussJacobi),
     };
-    let mut s = Solver::new(setup, model, num, rho);
+    let wake = setup::wing_wake(&c, &wing);
+    let mut s = Solver::new(wing, setup::section_model(model), num, rho, wake);
     let (mut t, mut lift) = (Vec::new(), Vec::new());
     for _ in 0..per_period * periods {
         s.step().unwrap();

@@ -1,5 +1,9 @@
 //! Case and result files: the JSON contract shared by the command line, the web page and
 //! share links. Parsing and range checks are here; the physics never sees JSON.
+//!
+//! Layer rule: `case` uses no engine module except `section::mean_line` (validation
+//! accepts exactly the mean-line names the section model reads); the run driver
+//! (`driver`) turns a case into engine inputs.
 
 pub mod presets;
 pub mod result;

@@ -1,6 +1,7 @@
 //! The case file: what a user writes (JSON), field for field. Units are in the names;
-//! degrees, rpm and knots appear here and are converted to SI/radians by the solvers'
-//! constructors only (`rotor::RotorSetup::from_case`, `wing::WingSetup::from_case`).
+//! degrees, rpm and knots appear here and are converted to SI/radians once, by the run
+//! driver (`driver::setup`). Nothing here uses an engine type: where the engine has an
+//! enum (the core model, the sectional model) the case names its own and the driver maps.
 //!
 //! Unknown fields are rejected (`deny_unknown_fields`); optional fields have the default
 //! written next to them. Range checks live in [`super::validate`].

@@ -20,7 +20,7 @@
 
 use super::CliError;
 use crate::case::{presets, Case, Model};
-use crate::solver::simulation::Simulation;
+use crate::driver::Simulation;
 use crate::wake::biot_savart::{induced_velocity, CoreModel, Segments};
 use glam::DVec3;
 use std::f64::consts::PI;
@@ -207,7 +207,7 @@ fn time_case(case: Case, both: bool) -> Result<CaseTiming, CliError> {
         }
         let cpu0 = process_cpu_s();
         let start = Instant::now();
-        let (_, err) = super::run::run_case(&c).map_err(CliError::usage)?;
+        let (_, err) = crate::driver::run_case(&c).map_err(CliError::usage)?;
         let wall_s = start.elapsed().as_secs_f64();
         let cpu_s = delta(cpu0, process_cpu_s());
         if let Some(e) = err {

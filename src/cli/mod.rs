@@ -1,5 +1,9 @@
 //! The `ullt` command line: argument parsing and dispatch. Each subcommand returns the text
 //! to print or a [`CliError`]; `main` only prints and sets the exit code.
+//!
+//! Layer rule: a top layer. Runs go through the run driver ([`crate::driver`]); the
+//! `section` and `bench` commands also call the section theory and the Biot-Savart kernel
+//! directly, since that is what they print or time.
 
 pub mod bench;
 pub mod presets;

@@ -1,15 +1,12 @@
-//! `ullt run CASE.json|NAME [--csv FILE]`: runs every model of a case (natively, one thread
-//! per model — the models are independent, so the numbers do not depend on it) and prints
-//! the result JSON.
+//! `ullt run CASE.json|NAME [--csv FILE]`: runs every model of a case
+//! ([`crate::driver::run_case`]) and prints the result JSON.
 
 use super::CliError;
 use crate::case::presets;
-use crate::case::result::{ModelResult, RunResult, Stats};
+use crate::case::result::{ModelResult, RunResult};
 use crate::case::validate::parse_case;
-use crate::case::{Case, SCHEMA_VERSION};
-use crate::solver::simulation::Simulation;
-use crate::solver::SolverError;
-use std::collections::BTreeMap;
+use crate::case::Case;
+use crate::driver::run_case;
 
 /// Reads a case from a preset name or a file path; a bad case is a usage error naming the
 /// field, the value and the accepted range.
@@ -24,37 +21,6 @@ pub fn load_case(arg: &str) -> Result<Case, CliError> {
         let lines: Vec<String> = errors.iter().map(|e| e.to_string()).collect();
         CliError::usage(format!("invalid case '{arg}': {}", lines.join("; ")))
     })
-}
-
-/// Runs every model of `case`; returns the result file and the first error, if a model
-/// stopped early (its histories hold what was computed).
-pub fn run_case(case: &Case) -> Result<(RunResult, Option<SolverError>), String> {
-    let start = std::time::Instant::now();
-    let mut sims = Vec::new();
-    for &m in &case.solver().models {
-        sims.push(Simulation::new(case, m)?);
-    }
-    let errors: Vec<Option<SolverError>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = sims.iter_mut().map(|s| scope.spawn(move || s.run().err())).collect();
-        handles.into_iter().map(|h| h.join().expect("model thread panicked")).collect()
-    });
-    let mut models = BTreeMap::new();
-    let mut stats = Stats { wall_time_s: start.elapsed().as_secs_f64(), ..Stats::default() };
-    for s in &sims {
-        models.insert(s.model().key().to_string(), s.result());
-        stats.steps = stats.steps.max(s.steps_done() as u64);
-        stats.wake_segments = stats.wake_segments.max(s.wake_segment_count() as u64);
-    }
-    let error = errors.into_iter().zip(&sims).find_map(|(e, s)| e.map(|e| (s.model(), e)));
-    let result = RunResult {
-        schema_version: SCHEMA_VERSION,
-        engine_version: crate::ENGINE_VERSION.to_string(),
-        case: case.clone(),
-        models,
-        stats,
-        error: error.as_ref().map(|(m, e)| format!("{}: {e}", m.key())),
-    };
-    Ok((result, error.map(|(_, e)| e)))
 }
 
 /// The histories of a result as CSV, one row per step.

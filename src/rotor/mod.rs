@@ -1,5 +1,11 @@
 //! Rotors in hover and axial flight: blade geometry, kinematics in the frame of the
-//! undisturbed flow, the prescribed helical wake's momentum inflow, and loads.
+//! undisturbed flow, and loads. How the wake moves (the momentum-theory helix) is a wake
+//! model (`wake::model`); this module gives only the blade-element start value of its
+//! inflow ([`Rotor::initial_inflow`]).
+//!
+//! Layer rule: `rotor` uses `solver` (the [`LiftingSystem`] it implements), `section`,
+//! `wake` and [`crate::motion`]; never the case files, the command line or the browser
+//! binding. Its input is a [`RotorInput`] in SI units and radians.
 //!
 //! ## Frames and conventions
 //!
@@ -23,60 +29,57 @@
 //! The lattice stays on the undisturbed-flow surface (linear theory): flapping and pitching
 //! enter the downwash, not the geometry. The pitch axis lies on the blade's radial line.
 
-use crate::case::{Case, RotorCase};
-use crate::section::mean_line::MeanLine;
+use crate::motion::{eval_sum, Harmonic, Profile};
 use crate::solver::{BladePose, LiftingSystem, SectionConstants, StepLoads};
+use crate::wake::model::momentum_inflow;
 use glam::{DMat3, DVec3};
-use std::collections::VecDeque;
 use std::f64::consts::PI;
 
-/// A harmonic `amplitude sin(ω t + phase)`, SI units.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Harmonic {
-    /// Amplitude (rad for pitch, m for tip flap).
-    pub amplitude: f64,
-    /// Angular frequency (rad/s).
-    pub omega: f64,
-    /// Phase (rad).
-    pub phase: f64,
-    /// Frequency in /rev, as given.
-    pub per_rev: f64,
-}
-
-impl Harmonic {
-    /// Value, first and second time derivative at `t`.
-    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
-        let arg = self.omega * t + self.phase;
-        let (s, c) = (libm::sin(arg), libm::cos(arg));
-        (self.amplitude * s, self.amplitude * self.omega * c, -self.amplitude * self.omega * self.omega * s)
-    }
-}
-
-/// Sum of harmonics: value and two derivatives.
-pub fn eval_sum(h: &[Harmonic], t: f64) -> (f64, f64, f64) {
-    h.iter().fold((0.0, 0.0, 0.0), |acc, h| {
-        let (a, b, c) = h.eval(t);
-        (acc.0 + a, acc.1 + b, acc.2 + c)
-    })
-}
-
-/// Linear interpolation in a table of `[x, y]` rows, x increasing (clamped at the ends).
-pub fn interpolate(table: &[[f64; 2]], x: f64) -> f64 {
-    if x <= table[0][0] {
-        return table[0][1];
-    }
-    for w in table.windows(2) {
-        if x <= w[1][0] {
-            let f = (x - w[0][0]) / (w[1][0] - w[0][0]);
-            return w[0][1] + f * (w[1][1] - w[0][1]);
-        }
-    }
-    table[table.len() - 1][1]
-}
-
-/// A rotor ready to run: everything in SI units and radians.
+/// Everything that defines a rotor and its motion, in SI units and radians.
 #[derive(Clone, Debug)]
-pub struct RotorSetup {
+pub struct RotorInput {
+    /// Number of blades.
+    pub blades: u32,
+    /// Tip radius (m).
+    pub radius: f64,
+    /// Radius where the lifting blade starts (m).
+    pub root_cutout: f64,
+    /// Chord (m) against radius (m).
+    pub chord: Profile,
+    /// Twist (rad) against radius (m), added to the collective.
+    pub twist: Profile,
+    /// Collective pitch (rad).
+    pub collective: f64,
+    /// Pitch axis as a fraction of the chord from the leading edge.
+    pub pitch_axis_chord_fraction: f64,
+    /// Lift-curve slope (1/rad).
+    pub lift_slope: f64,
+    /// Zero-lift angle (rad).
+    pub zero_lift_angle: f64,
+    /// Drag polar `cd0 + cd1 α + cd2 α²`.
+    pub drag_polar: [f64; 3],
+    /// Rotor speed (rad/s).
+    pub omega: f64,
+    /// Axial flight speed (m/s).
+    pub axial_speed: f64,
+    /// Air density (kg/m³).
+    pub rho: f64,
+    /// Speed of sound (m/s).
+    pub speed_of_sound: f64,
+    /// Prandtl-Glauert factor on the circulatory lift.
+    pub compressibility: bool,
+    /// Collective pitch harmonics (rad).
+    pub pitch_harmonics: Vec<Harmonic>,
+    /// Rigid-flap harmonics, tip displacement (m).
+    pub flap_harmonics: Vec<Harmonic>,
+    /// Spanwise sections per blade.
+    pub sections: usize,
+}
+
+/// A rotor ready to run: fixed geometry and prescribed motion, everything in SI units and
+/// radians. It holds no state that changes during a run.
+#[derive(Clone, Debug)]
+pub struct Rotor {
     /// Number of blades.
     pub blades: u32,
     /// Tip radius (m).
@@ -103,66 +106,37 @@ pub struct RotorSetup {
     pub flap_harmonics: Vec<Harmonic>,
     /// Pitch axis `a` in semichords aft of mid-chord.
     pub pitch_axis: f64,
-    /// Zero-lift angle (rad), from the mean line or the case.
+    /// Zero-lift angle (rad).
     pub zero_lift_angle: f64,
     /// Drag polar `cd0 + cd1 α + cd2 α²`.
     pub drag_polar: [f64; 3],
     consts: SectionConstants,
     images: Vec<DMat3>,
-    /// Momentum-theory inflow of the prescribed wake (m/s), updated from the thrust.
-    pub wake_inflow: f64,
-    thrust_window: VecDeque<f64>,
-    steps_per_rev: usize,
 }
 
-/// Momentum-theory inflow (m/s) for thrust `t` (N) on disk area `area` (m²) in axial flight
-/// `v_inf` (m/s): `v = −V∞/2 + √((V∞/2)² + T/(2ρA))` (hover: `√(T/(2ρA))`).
-pub fn momentum_inflow(thrust: f64, rho: f64, area: f64, v_inf: f64) -> f64 {
-    let t = thrust.max(0.0);
-    -0.5 * v_inf + libm::sqrt(0.25 * v_inf * v_inf + t / (2.0 * rho * area))
-}
-
-impl RotorSetup {
-    /// Builds the rotor of a validated case.
-    pub fn from_case(case: &RotorCase) -> Result<Self, String> {
-        let rs = &case.rotor;
-        let op = &case.operation;
-        let deg = PI / 180.0;
-        let n = case.solver.sections as usize;
-        let radius = rs.radius_m;
-        let cutout = rs.root_cutout_m;
-        let omega = op.rpm * 2.0 * PI / 60.0;
-        // Half-cosine spacing: nodes crowd toward the tip, where the load falls to zero.
+impl Rotor {
+    /// Builds the rotor: half-cosine spacing of the span nodes (crowding toward the tip,
+    /// where the load falls to zero), section constants, blade images.
+    pub fn new(input: RotorInput) -> Self {
+        let n = input.sections;
+        let radius = input.radius;
+        let cutout = input.root_cutout;
+        let omega = input.omega;
         let nodes_r: Vec<f64> =
             (0..=n).map(|k| cutout + (radius - cutout) * libm::sin(0.5 * PI * k as f64 / n as f64)).collect();
         let r: Vec<f64> = nodes_r.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
         let width: Vec<f64> = nodes_r.windows(2).map(|w| w[1] - w[0]).collect();
-        let chord_at = |x: f64| match (&rs.chord_m, &rs.chord_table_m) {
-            (Some(c), _) => *c,
-            (None, Some(t)) => interpolate(t, x),
-            (None, None) => f64::NAN,
-        };
-        let twist_at = |x: f64| match (&rs.twist_deg_per_m, &rs.twist_table_deg) {
-            (Some(k), _) => k * deg * (x - rs.twist_zero_station_m.unwrap_or(0.75 * radius)),
-            (None, Some(t)) => interpolate(t, x) * deg,
-            (None, None) => 0.0,
-        };
-        let chord_nodes: Vec<f64> = nodes_r.iter().map(|&x| chord_at(x)).collect();
-        let chord: Vec<f64> = r.iter().map(|&x| chord_at(x)).collect();
-        let pitch: Vec<f64> = r.iter().map(|&x| op.collective_deg * deg + twist_at(x)).collect();
-        let zero_lift_angle = match &rs.airfoil.mean_line {
-            Some(name) => MeanLine::from_name(name)?.zero_lift_angle(),
-            None => rs.airfoil.zero_lift_angle_deg * deg,
-        };
-        let speed: Vec<f64> = r.iter().map(|&x| libm::hypot(omega * x, op.axial_speed_m_s)).collect();
+        let chord_nodes: Vec<f64> = nodes_r.iter().map(|&x| input.chord.at(x)).collect();
+        let chord: Vec<f64> = r.iter().map(|&x| input.chord.at(x)).collect();
+        let pitch: Vec<f64> = r.iter().map(|&x| input.collective + input.twist.at(x)).collect();
+        let speed: Vec<f64> = r.iter().map(|&x| libm::hypot(omega * x, input.axial_speed)).collect();
         let lift_factor = speed
             .iter()
             .map(|&v| {
-                rs.airfoil.lift_slope_per_rad
-                    * crate::section::prandtl_glauert(v / op.speed_of_sound_m_s, case.solver.compressibility)
+                input.lift_slope * crate::section::prandtl_glauert(v / input.speed_of_sound, input.compressibility)
             })
             .collect();
-        let pitch_axis = 2.0 * rs.pitch_axis_chord_fraction - 1.0;
+        let pitch_axis = 2.0 * input.pitch_axis_chord_fraction - 1.0;
         let consts = SectionConstants {
             semichord: chord.iter().map(|c| 0.5 * c).collect(),
             width,
@@ -170,56 +144,27 @@ impl RotorSetup {
             lift_factor,
             pitch_axis: vec![pitch_axis; n],
         };
-        let images = (0..rs.blades).map(|b| DMat3::from_rotation_z(2.0 * PI * b as f64 / rs.blades as f64)).collect();
-        let harm = |amp: f64, per_rev: f64, phase_deg: f64| Harmonic {
-            amplitude: amp,
-            omega: per_rev * omega,
-            phase: phase_deg * deg,
-            per_rev,
-        };
-        let step = case.solver.azimuth_step_deg.unwrap_or(2.5);
-        let mut setup = Self {
-            blades: rs.blades,
+        let blades = input.blades;
+        let images = (0..blades).map(|b| DMat3::from_rotation_z(2.0 * PI * b as f64 / blades as f64)).collect();
+        Self {
+            blades,
             radius,
             omega,
-            axial_speed: op.axial_speed_m_s,
-            rho: op.air_density_kg_m3,
+            axial_speed: input.axial_speed,
+            rho: input.rho,
             nodes_r,
             r,
             chord_nodes,
             chord,
             pitch,
-            pitch_harmonics: case
-                .motion
-                .pitch
-                .iter()
-                .map(|p| harm(p.amplitude_deg * deg, p.per_rev, p.phase_deg))
-                .collect(),
-            flap_harmonics: case.motion.flap.iter().map(|f| harm(f.tip_amplitude_m, f.per_rev, f.phase_deg)).collect(),
+            pitch_harmonics: input.pitch_harmonics,
+            flap_harmonics: input.flap_harmonics,
             pitch_axis,
-            zero_lift_angle,
-            drag_polar: [rs.airfoil.cd0, rs.airfoil.cd1_per_rad, rs.airfoil.cd2_per_rad2],
+            zero_lift_angle: input.zero_lift_angle,
+            drag_polar: input.drag_polar,
             consts,
             images,
-            wake_inflow: 0.0,
-            thrust_window: VecDeque::new(),
-            steps_per_rev: (360.0 / step).round().max(1.0) as usize,
-        };
-        setup.wake_inflow = setup.initial_inflow();
-        Ok(setup)
-    }
-
-    /// Builds from any case (errors for a wing).
-    pub fn from_any(case: &Case) -> Result<Self, String> {
-        match case {
-            Case::Rotor(c) => Self::from_case(c),
-            Case::Wing(_) => Err("not a rotor case".into()),
         }
-    }
-
-    /// Steps per revolution.
-    pub fn steps_per_rev(&self) -> usize {
-        self.steps_per_rev
     }
 
     /// Disk area (m²).
@@ -227,10 +172,20 @@ impl RotorSetup {
         PI * self.radius * self.radius
     }
 
-    /// Start value of the prescribed wake's inflow: blade-element thrust with a uniform
-    /// inflow, iterated with momentum theory (a start guess only; the run replaces it with
-    /// the inflow of its own thrust after the first revolution).
-    fn initial_inflow(&self) -> f64 {
+    /// The air far from the rotor (m/s), inertial frame: `−V∞ ẑ`.
+    pub fn freestream(&self) -> DVec3 {
+        -DVec3::Z * self.axial_speed
+    }
+
+    /// The thrust direction, `+ẑ`.
+    pub fn axis(&self) -> DVec3 {
+        DVec3::Z
+    }
+
+    /// Start value of the prescribed wake's inflow (m/s): blade-element thrust with a
+    /// uniform inflow, iterated with momentum theory (a start guess only; the wake model
+    /// replaces it with the inflow of the rotor's own thrust after the first revolution).
+    pub fn initial_inflow(&self) -> f64 {
         let mut v = 0.0;
         for _ in 0..100 {
             let mut thrust = 0.0;
@@ -262,7 +217,7 @@ impl RotorSetup {
     }
 }
 
-impl LiftingSystem for RotorSetup {
+impl LiftingSystem for Rotor {
     fn sections(&self) -> &SectionConstants {
         &self.consts
     }
@@ -295,8 +250,7 @@ impl LiftingSystem for RotorSetup {
         pose.q_kin.clear();
         pose.di_kin_dt.clear();
         let (th, th_d, th_dd) = eval_sum(&self.pitch_harmonics, t);
-        let (z, z_d, z_dd) = eval_sum(&self.flap_harmonics, t);
-        let _ = z;
+        let (_, z_d, z_dd) = eval_sum(&self.flap_harmonics, t);
         for j in 0..self.r.len() {
             let rj = self.r[j];
             let (t_hat, n_hat, phi0) = frame(rj);
@@ -313,18 +267,6 @@ impl LiftingSystem for RotorSetup {
         }
     }
 
-    /// A helical surface descending at `V∞ + v` with `v` the momentum inflow: a vortex
-    /// sheet moves at the mean of the velocities on its two sides, `v` between the disk's
-    /// `v` … the far wake's `2v` inside and 0 outside (Joukowsky's cylinder; with its vortex
-    /// density `N_b Γ/pitch` it induces exactly `v` at the disk).
-    fn prescribed_wake_velocity(&self, _p: DVec3) -> DVec3 {
-        -DVec3::Z * (self.axial_speed + self.wake_inflow)
-    }
-
-    fn freestream(&self) -> DVec3 {
-        -DVec3::Z * self.axial_speed
-    }
-
     fn drag_coefficient(&self, alpha: f64) -> f64 {
         let [c0, c1, c2] = self.drag_polar;
         c0 + c1 * alpha + c2 * alpha * alpha
@@ -334,15 +276,7 @@ impl LiftingSystem for RotorSetup {
         -self.zero_lift_angle
     }
 
-    fn after_step(&mut self, loads: &StepLoads) {
-        let (thrust, _) = self.totals(loads);
-        self.thrust_window.push_back(thrust);
-        if self.thrust_window.len() > self.steps_per_rev {
-            self.thrust_window.pop_front();
-        }
-        if self.thrust_window.len() == self.steps_per_rev {
-            let mean = self.thrust_window.iter().sum::<f64>() / self.steps_per_rev as f64;
-            self.wake_inflow = momentum_inflow(mean, self.rho, self.disk_area(), self.axial_speed);
-        }
+    fn axial_force(&self, loads: &StepLoads) -> f64 {
+        self.totals(loads).0
     }
 }

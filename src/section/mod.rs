@@ -2,6 +2,8 @@
 //! (seed Eqs. 1–19, 23–25), Theodorsen's lift deficiency `C(k)` (seed Eq. 12) and the
 //! unsteady Kutta-Joukowski theorem `H(k)` (seed Eqs. 20–22).
 //!
+//! Layer rule: the bottom layer. `section` uses only `libm` and itself.
+//!
 //! Conventions shared by every file here (see also `../shared/DESIGN.md`):
 //!
 //! * Section frame: `x` along the undisturbed relative flow, leading to trailing edge;

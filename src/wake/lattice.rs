@@ -1,5 +1,6 @@
 //! The vortex lattice behind one lifting line (blade 0; the other blades are symmetry
-//! images, see `solver`).
+//! images, see `solver`): where the rows are and what strengths their filaments carry.
+//! How the rows move is the business of a wake model ([`super::model`]).
 //!
 //! Nodes are stored in rows, newest first. At time step `n` the current trailing-edge line
 //! `W_0` belongs to the blade; row `i ≥ 1` was the trailing edge at step `n − i` and has
@@ -33,15 +34,21 @@ pub const MAX_MERGE: usize = 16;
 pub struct WakeRow {
     /// Node positions now (m).
     pub pos: Vec<DVec3>,
-    /// Where each node left the trailing edge (m) — the prescribed wake is `emitted + age u`.
-    pub emitted: Vec<DVec3>,
-    /// Velocity of each node at the previous step (m/s), for the free wake's
-    /// Adams-Bashforth step; `None` right after release.
+    /// Velocity of each node at the previous step (m/s), kept for a wake model whose
+    /// time integration needs it (the free wake's Adams-Bashforth step); `None` until
+    /// the model has moved the row once.
     pub vel_prev: Option<Vec<DVec3>>,
-    /// Time the row left the trailing edge (s).
-    pub t_emit: f64,
     /// Ring strength `G` of the panel ahead of this row, per section (m²/s).
     pub gamma: Vec<f64>,
+}
+
+/// The strength of the filament trailed from span node `k` (`0..=sections`) by rings of
+/// strengths `gamma` (one per section): `G_{k−1} − G_k`, with `G = 0` beyond the tips. The
+/// blade's own ring (see `solver`) and every wake row use it.
+pub fn trailed_strength(gamma: &[f64], k: usize) -> f64 {
+    let left = if k > 0 { gamma[k - 1] } else { 0.0 };
+    let right = if k < gamma.len() { gamma[k] } else { 0.0 };
+    left - right
 }
 
 /// The wake of one lifting line.
@@ -62,16 +69,10 @@ impl WakeLattice {
         self.rows.is_empty()
     }
 
-    /// Releases the trailing-edge line `te` at time `t` with ring strength `gamma`, and
-    /// drops rows beyond `max_rows`.
-    pub fn release(&mut self, te: &[DVec3], t: f64, gamma: &[f64], max_rows: usize) {
-        self.rows.push_front(WakeRow {
-            pos: te.to_vec(),
-            emitted: te.to_vec(),
-            vel_prev: None,
-            t_emit: t,
-            gamma: gamma.to_vec(),
-        });
+    /// Releases the trailing-edge line `te` with ring strength `gamma`, and drops rows
+    /// beyond `max_rows`.
+    pub fn release(&mut self, te: &[DVec3], gamma: &[f64], max_rows: usize) {
+        self.rows.push_front(WakeRow { pos: te.to_vec(), vel_prev: None, gamma: gamma.to_vec() });
         while self.rows.len() > max_rows {
             self.rows.pop_back();
         }
@@ -107,16 +108,13 @@ impl WakeLattice {
     /// Appends the wake's trailed filaments, given the current trailing edge `te` (`W_0`);
     /// rows beyond the first `fine` are merged (see `coarse_rows`).
     pub fn trailed(&self, te: &[DVec3], rc: f64, fine: usize, out: &mut Segments) {
-        let nodes = te.len();
         let mut ahead: &[DVec3] = te;
         for (i, gamma) in self.coarse_rows(fine) {
             let row = &self.rows[i];
-            for k in 0..nodes {
-                let left = if k > 0 { gamma[k - 1] } else { 0.0 };
-                let right = if k < nodes - 1 { gamma[k] } else { 0.0 };
-                let g = left - right;
+            for (k, (&a, &b)) in ahead.iter().zip(&row.pos).enumerate() {
+                let g = trailed_strength(&gamma, k);
                 if g != 0.0 {
-                    out.push(ahead[k], row.pos[k], g, rc);
+                    out.push(a, b, g, rc);
                 }
             }
             ahead = &row.pos;

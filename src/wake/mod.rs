@@ -1,4 +1,9 @@
-//! The wake: regularized Biot-Savart kernels and the vortex lattice they act on.
+//! The wake: regularized Biot-Savart kernels ([`biot_savart`]), the vortex lattice they act
+//! on ([`lattice`]) and the models that move it ([`model`]).
+//!
+//! Layer rule: `wake` uses only `glam`, `libm` and itself — nothing of the section theory,
+//! the solver, rotors, wings or the case files.
 
 pub mod biot_savart;
 pub mod lattice;
+pub mod model;

@@ -7,16 +7,54 @@
 //! kinematic downwash is that of rotor sections (see `rotor`) with `φ0 = 0`, `V = U`:
 //! `Q_kin = α − ḣ/U + (1/2 − a) b α̇ / U` with heave `h` positive up. The airfoil is a flat
 //! plate (`a0 = 2π`, incompressible, no profile drag).
+//!
+//! Layer rule: `wing` uses `solver` (the [`LiftingSystem`] it implements) and
+//! [`crate::motion`]; never the case files, the command line or the browser binding.
 
-use crate::case::{Planform, WingCase};
-use crate::rotor::{eval_sum, interpolate, Harmonic};
+use crate::motion::{eval_sum, interpolate, Harmonic};
 use crate::solver::{BladePose, LiftingSystem, SectionConstants, StepLoads};
 use glam::{DMat3, DVec3};
 use std::f64::consts::PI;
 
+/// The chord distribution of a wing.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Planform {
+    /// The root chord everywhere.
+    Rectangular,
+    /// `c0 √(1 − (2y/s)²)`.
+    Elliptic,
+    /// Chord (m) against `|y|` (m), linear in between.
+    Table(Vec<[f64; 2]>),
+}
+
+/// Everything that defines a wing and its motion, in SI units and radians.
+#[derive(Clone, Debug)]
+pub struct WingInput {
+    /// Span (m).
+    pub span: f64,
+    /// Root chord (m).
+    pub root_chord: f64,
+    /// Chord distribution.
+    pub planform: Planform,
+    /// Pitch axis as a fraction of the chord from the leading edge.
+    pub pitch_axis_chord_fraction: f64,
+    /// Freestream speed (m/s).
+    pub freestream: f64,
+    /// Air density (kg/m³).
+    pub rho: f64,
+    /// Angle of attack (rad).
+    pub alpha: f64,
+    /// Heave harmonics (m, positive up).
+    pub heave: Vec<Harmonic>,
+    /// Pitch harmonics (rad, nose up).
+    pub pitch: Vec<Harmonic>,
+    /// Sections across the span.
+    pub sections: usize,
+}
+
 /// A wing ready to run, SI units.
 #[derive(Clone, Debug)]
-pub struct WingSetup {
+pub struct Wing {
     /// Span (m).
     pub span: f64,
     /// Planform area (m²).
@@ -41,19 +79,18 @@ pub struct WingSetup {
     images: Vec<DMat3>,
 }
 
-impl WingSetup {
-    /// Builds the wing of a validated case. Nodes follow a cosine spacing (fine at both tips).
-    pub fn from_case(case: &WingCase) -> Result<Self, String> {
-        let w = &case.wing;
-        let n = case.solver.sections as usize;
-        let s = w.span_m;
-        let c0 = w.root_chord_m;
+impl Wing {
+    /// Builds the wing. Nodes follow a cosine spacing (fine at both tips).
+    pub fn new(input: WingInput) -> Self {
+        let n = input.sections;
+        let s = input.span;
+        let c0 = input.root_chord;
         let chord_at = |y: f64| -> f64 {
             let e = (2.0 * y / s).abs().min(1.0);
-            match (&w.chord_table_m, w.planform) {
-                (Some(t), _) => interpolate(t, y.abs()),
-                (None, Planform::Rectangular) => c0,
-                (None, Planform::Elliptic) => c0 * libm::sqrt(1.0 - e * e),
+            match &input.planform {
+                Planform::Table(t) => interpolate(t, y.abs()),
+                Planform::Rectangular => c0,
+                Planform::Elliptic => c0 * libm::sqrt(1.0 - e * e),
             }
         };
         let nodes_y: Vec<f64> = (0..=n).map(|k| -0.5 * s * libm::cos(PI * k as f64 / n as f64)).collect();
@@ -69,50 +106,33 @@ impl WingSetup {
             })
             .collect();
         let area = chord.iter().zip(&width).map(|(c, w)| c * w).sum();
-        let deg = PI / 180.0;
-        let a = 2.0 * w.pitch_axis_chord_fraction - 1.0;
+        let a = 2.0 * input.pitch_axis_chord_fraction - 1.0;
         let consts = SectionConstants {
             semichord: chord.iter().map(|c| 0.5 * c).collect(),
             width,
-            speed: vec![case.operation.freestream_m_s; n],
+            speed: vec![input.freestream; n],
             lift_factor: vec![2.0 * PI; n],
             pitch_axis: vec![a; n],
         };
-        let hz = |f: f64| 2.0 * PI * f;
-        Ok(Self {
+        Self {
             span: s,
             area,
-            speed: case.operation.freestream_m_s,
-            rho: case.operation.air_density_kg_m3,
-            alpha: case.operation.alpha_deg * deg,
+            speed: input.freestream,
+            rho: input.rho,
+            alpha: input.alpha,
             nodes_y,
             y,
             chord_nodes,
-            heave: case
-                .motion
-                .heave
-                .iter()
-                .map(|h| Harmonic {
-                    amplitude: h.amplitude_m,
-                    omega: hz(h.frequency_hz),
-                    phase: h.phase_deg * deg,
-                    per_rev: 0.0,
-                })
-                .collect(),
-            pitch: case
-                .motion
-                .pitch
-                .iter()
-                .map(|h| Harmonic {
-                    amplitude: h.amplitude_deg * deg,
-                    omega: hz(h.frequency_hz),
-                    phase: h.phase_deg * deg,
-                    per_rev: 0.0,
-                })
-                .collect(),
+            heave: input.heave,
+            pitch: input.pitch,
             consts,
             images: vec![DMat3::IDENTITY],
-        })
+        }
+    }
+
+    /// The air far from the wing (m/s): `U x̂`.
+    pub fn freestream(&self) -> DVec3 {
+        DVec3::X * self.speed
     }
 
     /// Total lift (N) of a step's loads.
@@ -126,7 +146,7 @@ impl WingSetup {
     }
 }
 
-impl LiftingSystem for WingSetup {
+impl LiftingSystem for Wing {
     fn sections(&self) -> &SectionConstants {
         &self.consts
     }
@@ -149,17 +169,13 @@ impl LiftingSystem for WingSetup {
         pose.di_kin_dt =
             (0..n).map(|j| 0.5 * PI * (th_d - h_dd / u - a * self.consts.semichord[j] * th_dd / u)).collect();
     }
-    fn prescribed_wake_velocity(&self, _p: DVec3) -> DVec3 {
-        DVec3::X * self.speed
-    }
-    fn freestream(&self) -> DVec3 {
-        DVec3::X * self.speed
-    }
     fn drag_coefficient(&self, _alpha: f64) -> f64 {
         0.0
     }
     fn camber_q(&self) -> f64 {
         0.0
     }
-    fn after_step(&mut self, _loads: &StepLoads) {}
+    fn axial_force(&self, loads: &StepLoads) -> f64 {
+        self.lift(loads)
+    }
 }

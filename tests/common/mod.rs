@@ -6,7 +6,7 @@
 use std::f64::consts::PI;
 use ullt::case::result::{ModelResult, RotorModelResult, WingModelResult};
 use ullt::case::*;
-use ullt::solver::simulation::Simulation;
+use ullt::driver::Simulation;
 
 /// A preset as a wing case.
 pub fn wing_preset(name: &str) -> WingCase {

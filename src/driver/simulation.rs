@@ -2,17 +2,17 @@
 //! the tests drive. It owns the solver and the histories, and turns them into the result
 //! file's model entry.
 
-use super::{Numerics, Solver, SolverError};
+use super::setup;
 use crate::case::result::{Harmonic, ModelResult, RevolutionMeans, RotorModelResult, WingModelResult};
-use crate::case::{Case, Model, ProbeSpacingSpec, RotorCase, WakeKind, WingCase};
-use crate::rotor::RotorSetup;
-use crate::section::chord::{ChordProbes, ProbeSpacing};
-use crate::wing::WingSetup;
+use crate::case::{Case, Model, RotorCase, WingCase};
+use crate::rotor::Rotor;
+use crate::solver::{Solver, SolverError};
+use crate::wing::Wing;
 use std::f64::consts::PI;
 
 enum Inner {
-    Rotor(Box<Solver<RotorSetup>>),
-    Wing(Box<Solver<WingSetup>>),
+    Rotor(Box<Solver<Rotor>>),
+    Wing(Box<Solver<Wing>>),
 }
 
 /// Histories recorded every step.
@@ -30,37 +30,12 @@ pub struct Simulation {
     inner: Inner,
     model: Model,
     total_steps: usize,
+    /// Rotor: steps per revolution (the window of the result's means and harmonics).
+    steps_per_rev: usize,
+    /// Rotor: excitation frequencies (/rev) whose thrust harmonics the result reports.
+    excitation_per_rev: Vec<f64>,
     history: History,
     error: Option<SolverError>,
-}
-
-fn numerics(
-    solver: &crate::case::SolverSettings,
-    dt: f64,
-    max_rows: usize,
-    fine_rows: usize,
-    mean_chord: f64,
-) -> Numerics {
-    let spacing = match solver.probe_spacing {
-        ProbeSpacingSpec::GaussJacobi => ProbeSpacing::GaussJacobi,
-        ProbeSpacingSpec::Uniform => ProbeSpacing::Uniform,
-    };
-    Numerics {
-        dt,
-        tolerance: solver.tolerance,
-        max_iterations: solver.max_iterations,
-        core_model: match solver.core_model {
-            crate::case::CoreModel::None => crate::wake::biot_savart::CoreModel::None,
-            crate::case::CoreModel::Rankine => crate::wake::biot_savart::CoreModel::Rankine,
-            crate::case::CoreModel::Vatistas => crate::wake::biot_savart::CoreModel::Vatistas,
-            crate::case::CoreModel::LambOseen => crate::wake::biot_savart::CoreModel::LambOseen,
-        },
-        core_radius: solver.core_radius_chords * mean_chord,
-        free_wake: solver.wake == WakeKind::Free,
-        max_rows: max_rows.max(1),
-        fine_rows,
-        probes: ChordProbes::new(solver.chord_probes as usize, spacing),
-    }
 }
 
 impl Simulation {
@@ -73,38 +48,37 @@ impl Simulation {
     }
 
     fn rotor(case: &RotorCase, model: Model) -> Result<Self, String> {
-        let setup = RotorSetup::from_case(case)?;
-        let spr = setup.steps_per_rev();
-        let dt = 2.0 * PI / (setup.omega * spr as f64);
-        let total = (case.solver.revolutions.unwrap_or(5.0) * spr as f64).round() as usize;
-        let rows = (case.solver.wake_revolutions.unwrap_or(4.0) * spr as f64).round() as usize;
-        let mean_chord = setup.chord.iter().sum::<f64>() / setup.chord.len() as f64;
-        let fine = match case.solver.far_wake_coarsening {
-            Some(false) => usize::MAX,
-            _ => spr,
-        };
-        let num = numerics(&case.solver, dt, rows, fine, mean_chord);
-        let rho = setup.rho;
+        let rotor = setup::rotor(case)?;
+        let st = setup::rotor_stepping(case, rotor.omega);
+        let mean_chord = rotor.chord.iter().sum::<f64>() / rotor.chord.len() as f64;
+        let num = setup::numerics(&case.solver, st.dt, st.wake_rows, st.fine_rows, mean_chord);
+        let wake = setup::rotor_wake(case, &rotor, st.steps_per_rev);
+        let rho = rotor.rho;
         Ok(Self {
-            inner: Inner::Rotor(Box::new(Solver::new(setup, model, num, rho))),
+            inner: Inner::Rotor(Box::new(Solver::new(rotor, setup::section_model(model), num, rho, wake))),
             model,
-            total_steps: total,
+            total_steps: st.total_steps,
+            steps_per_rev: st.steps_per_rev,
+            excitation_per_rev: setup::excitation_per_rev(case),
             history: History::default(),
             error: None,
         })
     }
 
     fn wing(case: &WingCase, model: Model) -> Result<Self, String> {
-        let setup = WingSetup::from_case(case)?;
+        let wing = setup::wing(case);
         let dt = case.solver.time_step_s.ok_or("solver.time_step_s is required for a wing")?;
         let total = case.solver.steps.ok_or("solver.steps is required for a wing")? as usize;
         let rows = case.solver.wake_rows.map(|r| r as usize).unwrap_or(total);
-        let num = numerics(&case.solver, dt, rows, usize::MAX, setup.area / setup.span);
-        let rho = setup.rho;
+        let num = setup::numerics(&case.solver, dt, rows, usize::MAX, wing.area / wing.span);
+        let wake = setup::wing_wake(case, &wing);
+        let rho = wing.rho;
         Ok(Self {
-            inner: Inner::Wing(Box::new(Solver::new(setup, model, num, rho))),
+            inner: Inner::Wing(Box::new(Solver::new(wing, setup::section_model(model), num, rho, wake))),
             model,
             total_steps: total,
+            steps_per_rev: 0,
+            excitation_per_rev: Vec::new(),
             history: History::default(),
             error: None,
         })
@@ -245,17 +219,14 @@ impl Simulation {
             Inner::Rotor(s) => {
                 let sys = &s.system;
                 let omega = sys.omega;
-                let spr = sys.steps_per_rev();
+                let spr = self.steps_per_rev;
                 let n = h.force.len();
                 let from = n.saturating_sub(spr);
                 let last = (from..n).len().max(1) as f64;
                 let mean = |v: &[f64]| v[from..].iter().sum::<f64>() / last;
                 let azimuth: Vec<f64> = h.time_s.iter().map(|t| omega * t).collect();
-                let mut per_revs: Vec<f64> =
-                    sys.pitch_harmonics.iter().chain(&sys.flap_harmonics).map(|h| h.per_rev).collect();
-                per_revs.sort_by(f64::total_cmp);
-                per_revs.dedup();
-                let harmonics = per_revs
+                let harmonics = self
+                    .excitation_per_rev
                     .iter()
                     .map(|&nr| {
                         let (mut a, mut b) = (0.0, 0.0);
@@ -291,7 +262,7 @@ impl Simulation {
                     circulation_m2_s: s.gamma().to_vec(),
                     lift_n_per_m: s.last.lift.clone(),
                     induced_angle_deg: s.last.induced_angle.iter().map(|e| -e * 180.0 / PI).collect(),
-                    wake_inflow_m_s: sys.wake_inflow,
+                    wake_inflow_m_s: s.wake_model().inflow(),
                 })
             }
             Inner::Wing(s) => {

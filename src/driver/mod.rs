@@ -1,0 +1,49 @@
+//! The run driver: case → engine setup → solver → result. The one layer that knows both
+//! the file contract ([`crate::case`]) and the engine (`solver`, `rotor`, `wing`, `wake`);
+//! the command line and the browser binding sit on top of it and talk to it alone.
+//!
+//! * [`setup`]: the case's units and enums turned into the engine's inputs, once;
+//! * [`Simulation`]: one model's run, stepped, with its histories and result entry;
+//! * [`run_case`]: every model of a case, one thread each, into a result file.
+
+pub mod setup;
+mod simulation;
+
+pub use simulation::Simulation;
+
+use crate::case::result::{RunResult, Stats};
+use crate::case::{Case, SCHEMA_VERSION};
+use crate::solver::SolverError;
+use std::collections::BTreeMap;
+
+/// Runs every model of `case`; returns the result file and the first error, if a model
+/// stopped early (its histories hold what was computed). Natively, one thread per model:
+/// the models are independent, so the numbers do not depend on it.
+pub fn run_case(case: &Case) -> Result<(RunResult, Option<SolverError>), String> {
+    let start = std::time::Instant::now();
+    let mut sims = Vec::new();
+    for &m in &case.solver().models {
+        sims.push(Simulation::new(case, m)?);
+    }
+    let errors: Vec<Option<SolverError>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = sims.iter_mut().map(|s| scope.spawn(move || s.run().err())).collect();
+        handles.into_iter().map(|h| h.join().expect("model thread panicked")).collect()
+    });
+    let mut models = BTreeMap::new();
+    let mut stats = Stats { wall_time_s: start.elapsed().as_secs_f64(), ..Stats::default() };
+    for s in &sims {
+        models.insert(s.model().key().to_string(), s.result());
+        stats.steps = stats.steps.max(s.steps_done() as u64);
+        stats.wake_segments = stats.wake_segments.max(s.wake_segment_count() as u64);
+    }
+    let error = errors.into_iter().zip(&sims).find_map(|(e, s)| e.map(|e| (s.model(), e)));
+    let result = RunResult {
+        schema_version: SCHEMA_VERSION,
+        engine_version: crate::ENGINE_VERSION.to_string(),
+        case: case.clone(),
+        models,
+        stats,
+        error: error.as_ref().map(|(m, e)| format!("{}: {e}", m.key())),
+    };
+    Ok((result, error.map(|(_, e)| e)))
+}

@@ -1,0 +1,198 @@
+//! Case → engine: the one place where the file contract's units (degrees, rpm, chords)
+//! become the engine's SI units and radians, and where the case's enums map onto the
+//! engine's. Every conversion is written once, here.
+
+use crate::case::{
+    CoreModel as CaseCore, Model, Planform as CasePlanform, ProbeSpacingSpec, RotorCase, SolverSettings, WakeKind,
+    WingCase,
+};
+use crate::motion::{Harmonic, Profile};
+use crate::rotor::{Rotor, RotorInput};
+use crate::section::chord::{ChordProbes, ProbeSpacing};
+use crate::section::mean_line::MeanLine;
+use crate::solver::{Numerics, SectionModel};
+use crate::wake::biot_savart::CoreModel;
+use crate::wake::model::{FreeWake, MomentumInflow, PrescribedWake, WakeModel};
+use crate::wing::{Planform, Wing, WingInput};
+use std::f64::consts::PI;
+
+const DEG: f64 = PI / 180.0;
+
+/// The engine's sectional model for a case's model name.
+pub fn section_model(m: Model) -> SectionModel {
+    match m {
+        Model::Usll => SectionModel::Usll,
+        Model::Ll => SectionModel::Ll,
+    }
+}
+
+/// The engine's core model for a case's.
+pub fn core_model(c: CaseCore) -> CoreModel {
+    match c {
+        CaseCore::None => CoreModel::None,
+        CaseCore::Rankine => CoreModel::Rankine,
+        CaseCore::Vatistas => CoreModel::Vatistas,
+        CaseCore::LambOseen => CoreModel::LambOseen,
+    }
+}
+
+/// The numerical settings of a run with time step `dt` (s), `max_rows` wake rows kept,
+/// `fine_rows` at full resolution, and the core radius in chords of `mean_chord` (m).
+pub fn numerics(solver: &SolverSettings, dt: f64, max_rows: usize, fine_rows: usize, mean_chord: f64) -> Numerics {
+    let spacing = match solver.probe_spacing {
+        ProbeSpacingSpec::GaussJacobi => ProbeSpacing::GaussJacobi,
+        ProbeSpacingSpec::Uniform => ProbeSpacing::Uniform,
+    };
+    Numerics {
+        dt,
+        tolerance: solver.tolerance,
+        max_iterations: solver.max_iterations,
+        core_model: core_model(solver.core_model),
+        core_radius: solver.core_radius_chords * mean_chord,
+        max_rows: max_rows.max(1),
+        fine_rows,
+        probes: ChordProbes::new(solver.chord_probes as usize, spacing),
+    }
+}
+
+/// A rotor case's time stepping: steps per revolution, time step (s), steps to run, wake
+/// rows kept and rows at full resolution.
+#[derive(Clone, Copy, Debug)]
+pub struct RotorStepping {
+    pub steps_per_rev: usize,
+    pub dt: f64,
+    pub total_steps: usize,
+    pub wake_rows: usize,
+    pub fine_rows: usize,
+}
+
+/// The time stepping of a rotor case turning at `omega` (rad/s).
+pub fn rotor_stepping(case: &RotorCase, omega: f64) -> RotorStepping {
+    let s = &case.solver;
+    let step_deg = s.azimuth_step_deg.unwrap_or(2.5);
+    let spr = (360.0 / step_deg).round().max(1.0) as usize;
+    RotorStepping {
+        steps_per_rev: spr,
+        dt: 2.0 * PI / (omega * spr as f64),
+        total_steps: (s.revolutions.unwrap_or(5.0) * spr as f64).round() as usize,
+        wake_rows: (s.wake_revolutions.unwrap_or(4.0) * spr as f64).round() as usize,
+        fine_rows: match s.far_wake_coarsening {
+            Some(false) => usize::MAX,
+            _ => spr,
+        },
+    }
+}
+
+/// The rotor of a validated case.
+pub fn rotor(case: &RotorCase) -> Result<Rotor, String> {
+    let rs = &case.rotor;
+    let op = &case.operation;
+    let chord = match (&rs.chord_m, &rs.chord_table_m) {
+        (Some(c), _) => Profile::Constant(*c),
+        (None, Some(t)) => Profile::Table { rows: t.clone(), scale: 1.0 },
+        (None, None) => Profile::Constant(f64::NAN),
+    };
+    let twist = match (&rs.twist_deg_per_m, &rs.twist_table_deg) {
+        (Some(k), _) => {
+            Profile::Linear { slope: k * DEG, zero_at: rs.twist_zero_station_m.unwrap_or(0.75 * rs.radius_m) }
+        }
+        (None, Some(t)) => Profile::Table { rows: t.clone(), scale: DEG },
+        (None, None) => Profile::Constant(0.0),
+    };
+    let zero_lift_angle = match &rs.airfoil.mean_line {
+        Some(name) => MeanLine::from_name(name)?.zero_lift_angle(),
+        None => rs.airfoil.zero_lift_angle_deg * DEG,
+    };
+    let omega = op.rpm * 2.0 * PI / 60.0;
+    let harmonic = |amplitude: f64, per_rev: f64, phase_deg: f64| Harmonic {
+        amplitude,
+        omega: per_rev * omega,
+        phase: phase_deg * DEG,
+    };
+    Ok(Rotor::new(RotorInput {
+        blades: rs.blades,
+        radius: rs.radius_m,
+        root_cutout: rs.root_cutout_m,
+        chord,
+        twist,
+        collective: op.collective_deg * DEG,
+        pitch_axis_chord_fraction: rs.pitch_axis_chord_fraction,
+        lift_slope: rs.airfoil.lift_slope_per_rad,
+        zero_lift_angle,
+        drag_polar: [rs.airfoil.cd0, rs.airfoil.cd1_per_rad, rs.airfoil.cd2_per_rad2],
+        omega,
+        axial_speed: op.axial_speed_m_s,
+        rho: op.air_density_kg_m3,
+        speed_of_sound: op.speed_of_sound_m_s,
+        compressibility: case.solver.compressibility,
+        pitch_harmonics: case
+            .motion
+            .pitch
+            .iter()
+            .map(|p| harmonic(p.amplitude_deg * DEG, p.per_rev, p.phase_deg))
+            .collect(),
+        flap_harmonics: case.motion.flap.iter().map(|f| harmonic(f.tip_amplitude_m, f.per_rev, f.phase_deg)).collect(),
+        sections: case.solver.sections as usize,
+    }))
+}
+
+/// The wake model of a rotor case: the momentum-theory helix (prescribed) or the free
+/// wake, both tracking the momentum inflow of the last revolution's thrust.
+pub fn rotor_wake(case: &RotorCase, rotor: &Rotor, steps_per_rev: usize) -> Box<dyn WakeModel> {
+    let momentum =
+        MomentumInflow::new(rotor.rho, rotor.disk_area(), rotor.axial_speed, steps_per_rev, rotor.initial_inflow());
+    match case.solver.wake {
+        WakeKind::Prescribed => Box::new(PrescribedWake::helix(rotor.freestream(), rotor.axis(), momentum)),
+        WakeKind::Free => Box::new(FreeWake { freestream: rotor.freestream(), momentum: Some(momentum) }),
+    }
+}
+
+/// The wing of a validated case.
+pub fn wing(case: &WingCase) -> Wing {
+    let w = &case.wing;
+    let hz = |f: f64| 2.0 * PI * f;
+    let planform = match (&w.chord_table_m, w.planform) {
+        (Some(t), _) => Planform::Table(t.clone()),
+        (None, CasePlanform::Rectangular) => Planform::Rectangular,
+        (None, CasePlanform::Elliptic) => Planform::Elliptic,
+    };
+    Wing::new(WingInput {
+        span: w.span_m,
+        root_chord: w.root_chord_m,
+        planform,
+        pitch_axis_chord_fraction: w.pitch_axis_chord_fraction,
+        freestream: case.operation.freestream_m_s,
+        rho: case.operation.air_density_kg_m3,
+        alpha: case.operation.alpha_deg * DEG,
+        heave: case
+            .motion
+            .heave
+            .iter()
+            .map(|h| Harmonic { amplitude: h.amplitude_m, omega: hz(h.frequency_hz), phase: h.phase_deg * DEG })
+            .collect(),
+        pitch: case
+            .motion
+            .pitch
+            .iter()
+            .map(|h| Harmonic { amplitude: h.amplitude_deg * DEG, omega: hz(h.frequency_hz), phase: h.phase_deg * DEG })
+            .collect(),
+        sections: case.solver.sections as usize,
+    })
+}
+
+/// The wake model of a wing case: carried by the freestream, or free.
+pub fn wing_wake(case: &WingCase, wing: &Wing) -> Box<dyn WakeModel> {
+    match case.solver.wake {
+        WakeKind::Prescribed => Box::new(PrescribedWake::carried(wing.freestream())),
+        WakeKind::Free => Box::new(FreeWake { freestream: wing.freestream(), momentum: None }),
+    }
+}
+
+/// The excitation frequencies (/rev) of a rotor case, pitch then flap, sorted, each once.
+pub fn excitation_per_rev(case: &RotorCase) -> Vec<f64> {
+    let mut per_revs: Vec<f64> =
+        case.motion.pitch.iter().map(|p| p.per_rev).chain(case.motion.flap.iter().map(|f| f.per_rev)).collect();
+    per_revs.sort_by(f64::total_cmp);
+    per_revs.dedup();
+    per_revs
+}

@@ -1,0 +1,455 @@
+//! [`Solver`]: the state of a run (section states, bound circulation, the wake lattice and
+//! its model) and the time step of seed Fig. 1 as named phases (see the module docs of
+//! [`crate::solver`]).
+
+use super::dense::solve_dense;
+use super::{BladePose, BladeRing, LiftingSystem, Numerics, SectionModel, SolverError, StepLoads, FAR_FIELD_CHORDS};
+use crate::section::chord::ChordProbes;
+use crate::section::time_domain::{SectionFits, SectionState};
+use crate::wake::biot_savart::{self, CoreModel, Segments};
+use crate::wake::lattice::{trailed_strength, WakeLattice};
+use crate::wake::model::{InducedField, Release, WakeModel};
+use glam::{DMat3, DVec3};
+
+/// The time-marching solver for one sectional model on one lifting system.
+pub struct Solver<S: LiftingSystem> {
+    /// The wing or rotor.
+    pub system: S,
+    model: SectionModel,
+    num: Numerics,
+    fits: SectionFits,
+    /// Probe positions/weights actually used (LL: the 3/4-chord point).
+    probes: ChordProbes,
+    states: Vec<SectionState>,
+    gamma: Vec<f64>,
+    i_ind_prev: Option<Vec<f64>>,
+    /// The wake of blade 0.
+    pub wake: WakeLattice,
+    wake_model: Box<dyn WakeModel>,
+    step: usize,
+    pose: BladePose,
+    /// Loads of the last converged step.
+    pub last: StepLoads,
+    rho: f64,
+}
+
+/// The converged circulation of a step and what the loads need of the iteration.
+struct Circulation {
+    gamma: Vec<f64>,
+    /// `a0 β V b` per section.
+    kf: Vec<f64>,
+    iterations: u32,
+}
+
+impl<S: LiftingSystem> Solver<S> {
+    /// A solver at rest at `t = 0` whose wake moves by `wake_model`; `rho` is the air
+    /// density (kg/m³).
+    pub fn new(system: S, model: SectionModel, num: Numerics, rho: f64, wake_model: Box<dyn WakeModel>) -> Self {
+        let n = system.sections().len();
+        let probes = model.probes(&num.probes);
+        let mut pose = BladePose::default();
+        system.pose(0.0, &mut pose);
+        Self {
+            system,
+            model,
+            num,
+            fits: SectionFits::default(),
+            probes,
+            states: vec![SectionState::default(); n],
+            gamma: vec![0.0; n],
+            i_ind_prev: None,
+            wake: WakeLattice::default(),
+            wake_model,
+            step: 0,
+            pose,
+            last: StepLoads::default(),
+            rho,
+        }
+    }
+
+    /// Steps taken so far.
+    pub fn steps_done(&self) -> usize {
+        self.step
+    }
+
+    /// Time now (s).
+    pub fn time(&self) -> f64 {
+        self.step as f64 * self.num.dt
+    }
+
+    /// The pose of blade 0 now.
+    pub fn pose(&self) -> &BladePose {
+        &self.pose
+    }
+
+    /// The symmetry images of the system.
+    pub fn system_images(&self) -> Vec<DMat3> {
+        self.system.images().to_vec()
+    }
+
+    /// The bound circulation now (m²/s).
+    pub fn gamma(&self) -> &[f64] {
+        &self.gamma
+    }
+
+    /// The wake model.
+    pub fn wake_model(&self) -> &dyn WakeModel {
+        self.wake_model.as_ref()
+    }
+
+    /// Advances one time step (phases 1–6 of the module docs). On error the solver stays
+    /// at its last good state.
+    pub fn step(&mut self) -> Result<(), SolverError> {
+        let t_new = (self.step + 1) as f64 * self.num.dt;
+        let step_no = self.step + 1;
+        // 1. Pose, on a copy.
+        let mut pose = self.pose.clone();
+        self.system.pose(t_new, &mut pose);
+        let pts = self.probe_points(&pose);
+        let line = pose.line_points();
+        // 2–3. What the known wake and the unknown new row induce.
+        let w_old = self.old_wake_influence(&pose, &pts, &line);
+        let a = self.new_row_influence(&pose, &pts, &line);
+        // 4. The bound circulation.
+        let circ = self.solve_circulation(&pose, &w_old, &a, step_no)?;
+        // 5. Loads and the sections' new states.
+        let (mut loads, states, i_ind) = self.loads(&pose, w_old, &a, &circ, step_no)?;
+        loads.t = t_new;
+        self.states = states;
+        self.i_ind_prev = Some(i_ind);
+        self.gamma = circ.gamma;
+        // 6. The wake moves on.
+        self.release_and_convect(&pose);
+        self.pose = pose;
+        self.step += 1;
+        self.wake_model.after_step(self.system.axial_force(&loads));
+        self.last = loads;
+        Ok(())
+    }
+
+    /// The probe points of every section of blade 0 in `pose`, section-major.
+    fn probe_points(&self, pose: &BladePose) -> Vec<DVec3> {
+        let sec = self.system.sections();
+        let mut pts = Vec::with_capacity(sec.len() * self.probes.len());
+        for j in 0..sec.len() {
+            for &xi in &self.probes.xi {
+                pts.push(pose.mid[j] + pose.t_hat[j] * (xi * sec.semichord[j]));
+            }
+        }
+        pts
+    }
+
+    /// Phase 2: `w_old[j·nc + k]`, the dimensionless normal velocity at probe `(j, k)` from
+    /// every filament whose strength is known: blade 0's own trailed wake sampled on its
+    /// lifting line, the other blades' trailed wakes along the chord, and for a model that
+    /// samples the shed wake every blade's shed filaments at the probes.
+    fn old_wake_influence(&self, pose: &BladePose, pts: &[DVec3], line: &[DVec3]) -> Vec<f64> {
+        let sec = self.system.sections();
+        let n = sec.len();
+        let nc = self.probes.len();
+        let rc = self.num.core_radius;
+        let mut trailed = Segments::with_capacity(self.wake.segment_count() + n);
+        self.wake.trailed(&pose.te, rc, self.num.fine_rows, &mut trailed);
+        let mut shed = Segments::with_capacity(self.wake.segment_count() + n);
+        if self.model.samples_shed_wake() {
+            self.wake.shed(&pose.te, rc, self.num.fine_rows, &mut shed);
+        }
+        let images = self.system.images();
+        let cm = self.num.core_model;
+        let mut w_old = vec![0.0; n * nc];
+        let far = FAR_FIELD_CHORDS * 2.0 * sec.semichord.iter().fold(0.0f64, |a, &b| a.max(b));
+        let mut on_chord = vec![DVec3::ZERO; nc];
+        for j in 0..n {
+            let v = sec.speed[j];
+            let own = biot_savart::induced_velocity(line[j], &trailed, cm);
+            let half = pose.t_hat[j] * sec.semichord[j];
+            for k in 0..nc {
+                let mut u = own;
+                if !shed.is_empty() {
+                    u += induced_on_images(images, pts[j * nc + k], &shed, cm);
+                }
+                w_old[j * nc + k] = u.dot(pose.n_hat[j]) / v;
+            }
+            for r in &images[1..] {
+                on_chord.iter_mut().for_each(|u| *u = DVec3::ZERO);
+                let rt = r.transpose();
+                biot_savart::induced_on_chord(
+                    rt * pose.mid[j],
+                    rt * half,
+                    &self.probes.xi,
+                    &trailed,
+                    cm,
+                    far,
+                    &mut on_chord,
+                );
+                for k in 0..nc {
+                    w_old[j * nc + k] += (*r * on_chord[k]).dot(pose.n_hat[j]) / v;
+                }
+            }
+        }
+        w_old
+    }
+
+    /// Phase 3: `a[(j,k)·n + m]`, the dimensionless normal velocity at probe `(j,k)` per unit
+    /// `Γ_m`, from the filaments that carry `Γ_m` this step: the blade ring's chordwise
+    /// sides (own blade: sampled on the lifting line), the other blades' bound vortices and
+    /// sides, and for a model that samples the shed wake the newest shed vortex on every
+    /// blade's trailing edge.
+    fn new_row_influence(&self, pose: &BladePose, pts: &[DVec3], line: &[DVec3]) -> Vec<f64> {
+        let n = self.system.sections().len();
+        let nc = self.probes.len();
+        let rc = self.num.core_radius;
+        let cm = self.num.core_model;
+        let images = self.system.images();
+        let unit = |p: DVec3, (a, b): (DVec3, DVec3)| biot_savart::segment_velocity(p, a, b, 1.0, cm, rc);
+        let sides = |p: DVec3, m: usize| {
+            let [left, right] = BladeRing::sides(pose, m);
+            unit(p, left) + unit(p, right)
+        };
+        let shed = self.model.samples_shed_wake();
+        let mut a = vec![0.0; n * nc * n];
+        for j in 0..n {
+            let nh = pose.n_hat[j];
+            let v = self.system.sections().speed[j];
+            for m in 0..n {
+                let own = sides(line[j], m);
+                for k in 0..nc {
+                    let p = pts[j * nc + k];
+                    let mut u = own;
+                    for (b, r) in images.iter().enumerate() {
+                        let lp = r.transpose() * p;
+                        let mut ub = DVec3::ZERO;
+                        if b > 0 {
+                            ub += sides(lp, m);
+                            ub += unit(lp, BladeRing::bound(pose, m));
+                        }
+                        if shed {
+                            // Newest shed vortex: −Γ_m along W_0 (m → m+1).
+                            ub += unit(lp, BladeRing::trailing_edge(pose, m));
+                        }
+                        u += *r * ub;
+                    }
+                    a[(j * nc + k) * n + m] = u.dot(nh) / v;
+                }
+            }
+        }
+        a
+    }
+
+    /// Phase 4: the step's bound circulation, `Γ_j = K_j (g0_j + g1_j Q_j)` with
+    /// `Q_j = Q_kin + Σ_k w_k (w_old + A Γ)`, by Newton's method on the affine fixed point,
+    /// starting from the last step's `Γ`.
+    fn solve_circulation(
+        &self,
+        pose: &BladePose,
+        w_old: &[f64],
+        a: &[f64],
+        step_no: usize,
+    ) -> Result<Circulation, SolverError> {
+        let sec = self.system.sections();
+        let n = sec.len();
+        let nc = self.probes.len();
+        let dt = self.num.dt;
+        let mut qa = vec![0.0; n];
+        let mut b = vec![0.0; n * n];
+        for j in 0..n {
+            let mut s = pose.q_kin[j];
+            for k in 0..nc {
+                s += self.probes.w_q[k] * w_old[j * nc + k];
+                for m in 0..n {
+                    b[j * n + m] += self.probes.w_q[k] * a[(j * nc + k) * n + m];
+                }
+            }
+            qa[j] = s;
+        }
+        let mut kf = vec![0.0; n];
+        let mut g0 = vec![0.0; n];
+        let mut g1 = vec![0.0; n];
+        for j in 0..n {
+            kf[j] = sec.lift_factor[j] * sec.speed[j] * sec.semichord[j];
+            let dtau = sec.speed[j] * dt / sec.semichord[j];
+            (g0[j], g1[j]) = self.model.affine_circulation(&self.fits, &self.states[j], dtau);
+        }
+        let mut gamma = self.gamma.clone();
+        let mut iterations = 0;
+        loop {
+            iterations += 1;
+            // Residual r = F(Γ) − Γ and Jacobian J = diag(K g1) B.
+            let mut jac = vec![0.0; n * n];
+            let mut r = vec![0.0; n];
+            for j in 0..n {
+                let q: f64 = qa[j] + (0..n).map(|m| b[j * n + m] * gamma[m]).sum::<f64>();
+                r[j] = kf[j] * (g0[j] + g1[j] * q) - gamma[j];
+                for m in 0..n {
+                    jac[j * n + m] = -kf[j] * g1[j] * b[j * n + m];
+                }
+                jac[j * n + j] += 1.0;
+            }
+            let delta = solve_dense(&mut jac, &mut r, n).ok_or_else(|| SolverError {
+                step: step_no,
+                section: 0,
+                message: "singular iteration matrix".into(),
+            })?;
+            let mut change: f64 = 0.0;
+            let mut scale: f64 = 0.0;
+            for j in 0..n {
+                gamma[j] += delta[j];
+                change = change.max(delta[j].abs());
+                scale = scale.max(gamma[j].abs());
+            }
+            if let Some(j) = gamma.iter().position(|g| !g.is_finite()) {
+                return Err(SolverError {
+                    step: step_no,
+                    section: j,
+                    message: "bound circulation is not finite".into(),
+                });
+            }
+            let norm = if scale > 0.0 { change / scale } else { change };
+            if norm < self.num.tolerance {
+                break;
+            }
+            if iterations >= self.num.max_iterations {
+                let j = (0..n).max_by(|&x, &y| delta[x].abs().total_cmp(&delta[y].abs())).unwrap_or(0);
+                return Err(SolverError {
+                    step: step_no,
+                    section: j,
+                    message: format!("no convergence in {iterations} iterations (change {norm:.3e})"),
+                });
+            }
+        }
+        Ok(Circulation { gamma, kf, iterations })
+    }
+
+    /// Phase 5: sectional loads with the converged circulation, the sections' states at the
+    /// end of the step, and the induced apparent-mass integral (for the next step's rate).
+    #[allow(clippy::type_complexity)]
+    fn loads(
+        &self,
+        pose: &BladePose,
+        w_old: Vec<f64>,
+        a: &[f64],
+        circ: &Circulation,
+        step_no: usize,
+    ) -> Result<(StepLoads, Vec<SectionState>, Vec<f64>), SolverError> {
+        let sec = self.system.sections();
+        let n = sec.len();
+        let nc = self.probes.len();
+        let dt = self.num.dt;
+        let gamma = &circ.gamma;
+        let mut w_ind = w_old;
+        for p in 0..n * nc {
+            for m in 0..n {
+                w_ind[p] += a[p * n + m] * gamma[m];
+            }
+        }
+        let mut loads = StepLoads { iterations: circ.iterations, ..StepLoads::default() };
+        let mut states = Vec::with_capacity(n);
+        let mut i_ind = vec![0.0; n];
+        for j in 0..n {
+            let (v, bb) = (sec.speed[j], sec.semichord[j]);
+            let wj = &w_ind[j * nc..(j + 1) * nc];
+            let eps = self.probes.q(wj);
+            let q = pose.q_kin[j] + eps;
+            i_ind[j] = self.probes.apparent_mass(wj);
+            let di_ind = match &self.i_ind_prev {
+                Some(prev) if self.model.induced_apparent_mass() => (i_ind[j] - prev[j]) / dt,
+                _ => 0.0,
+            };
+            let dtau = v * dt / bb;
+            let (lift_c, state) =
+                self.model.circulatory_lift(&self.fits, &self.states[j], dtau, q, gamma[j], circ.kf[j], self.rho, v);
+            states.push(state);
+            let lift_nc = 2.0 * self.rho * v * bb * bb * (pose.di_kin_dt[j] + di_ind);
+            let lift = lift_c + lift_nc;
+            let norm = libm::sqrt(1.0 + eps * eps);
+            let l_hat = (pose.n_hat[j] - pose.t_hat[j] * eps) / norm;
+            let d_hat = (pose.t_hat[j] + pose.n_hat[j] * eps) / norm;
+            let cd = self.system.drag_coefficient(q - self.system.camber_q());
+            let drag = 0.5 * self.rho * v * v * 2.0 * bb * cd;
+            let force = l_hat * lift + d_hat * drag;
+            if !(lift.is_finite() && force.is_finite()) {
+                return Err(SolverError { step: step_no, section: j, message: "sectional load is not finite".into() });
+            }
+            loads.lift.push(lift);
+            loads.force.push(force);
+            loads.at.push(pose.mid[j] + pose.t_hat[j] * (-0.5 * bb));
+            loads.induced_angle.push(eps);
+        }
+        loads.gamma = gamma.clone();
+        Ok((loads, states, i_ind))
+    }
+
+    /// Phase 6: the wake model releases the trailing edge of `pose` with the step's
+    /// circulation (already in `self.gamma`) and moves the lattice to the next instant.
+    /// The field it may sample is every filament with its strength at the end of the step:
+    /// the blade in `pose` and the lattice as it stands before the release.
+    fn release_and_convect(&mut self, pose: &BladePose) {
+        let release = Release { te: &pose.te, gamma: &self.gamma, max_rows: self.num.max_rows, dt: self.num.dt };
+        let field = SystemField {
+            pose,
+            gamma: &self.gamma,
+            images: self.system.images(),
+            core_model: self.num.core_model,
+            core_radius: self.num.core_radius,
+        };
+        self.wake_model.advance(&mut self.wake, &release, &field);
+    }
+
+    /// Every filament with its current strength (blade 0): bound, blade-ring sides and
+    /// trailing edge, and the whole wake.
+    pub fn all_segments(&self) -> Segments {
+        segments_of(&self.pose, &self.gamma, &self.wake, self.num.core_radius)
+    }
+}
+
+/// Every filament of blade 0 in `pose` with bound circulation `gamma` and wake `wake`:
+/// bound vortices, the ring's chordwise filaments and trailing edge, the whole wake.
+fn segments_of(pose: &BladePose, gamma: &[f64], wake: &WakeLattice, rc: f64) -> Segments {
+    let n = gamma.len();
+    let mut s = Segments::with_capacity(2 * wake.segment_count() + 4 * n);
+    for (j, &g) in gamma.iter().enumerate() {
+        let (a, b) = BladeRing::bound(pose, j);
+        s.push(a, b, g, rc);
+    }
+    for k in 0..=n {
+        let g = trailed_strength(gamma, k);
+        if g != 0.0 {
+            let (a, b) = BladeRing::chordwise(pose, k);
+            s.push(a, b, g, rc);
+        }
+    }
+    for (j, &g) in gamma.iter().enumerate() {
+        let (a, b) = BladeRing::trailing_edge(pose, j);
+        s.push(a, b, g, rc);
+    }
+    wake.trailed(&pose.te, rc, usize::MAX, &mut s);
+    wake.shed(&pose.te, rc, usize::MAX, &mut s);
+    s
+}
+
+/// Velocity induced at `p` by `segs` on every image.
+fn induced_on_images(images: &[DMat3], p: DVec3, segs: &Segments, cm: CoreModel) -> DVec3 {
+    let mut u = DVec3::ZERO;
+    for r in images {
+        let local = r.transpose() * p;
+        u += *r * biot_savart::induced_velocity(local, segs, cm);
+    }
+    u
+}
+
+/// The induced velocity of the whole system at the end of a step, for a wake model that
+/// asks (the free wake): blade 0's filaments on every image.
+struct SystemField<'a> {
+    pose: &'a BladePose,
+    gamma: &'a [f64],
+    images: &'a [DMat3],
+    core_model: CoreModel,
+    core_radius: f64,
+}
+
+impl InducedField for SystemField<'_> {
+    fn sampler<'a>(&'a self, wake: &'a WakeLattice) -> Box<dyn Fn(DVec3) -> DVec3 + 'a> {
+        let segs = segments_of(self.pose, self.gamma, wake, self.core_radius);
+        Box::new(move |p| induced_on_images(self.images, p, &segs, self.core_model))
+    }
+}
