@@ -1,0 +1,132 @@
+// Case I/O: case files (Load case…, drag and drop, Save case) and share links (Copy link, opening one, hashchange); uses the DOM, share.js, export.js and the page state, CasePanel and run request it is given.
+import { $, hideMessage, setRunState, showMessage } from "./dom.js";
+import { SCHEMA_VERSION, ShareLinkError, decodeCaseHash, encodeCaseHash, isShareHash } from "./share.js";
+import { download, safeName } from "./export.js";
+
+/** Why an object read from a file is not a case this page reads, or null. */
+export function checkCaseShape(obj) {
+  if (obj === null || typeof obj !== "object" || Array.isArray(obj)) return "it does not hold a JSON object";
+  if (obj.schema_version !== SCHEMA_VERSION) return `its schema_version is ${JSON.stringify(obj.schema_version)}; this page reads version ${SCHEMA_VERSION}`;
+  if (obj.kind !== "rotor" && obj.kind !== "wing") return `its kind is ${JSON.stringify(obj.kind)}; expected "rotor" or "wing"`;
+  return null;
+}
+
+export class CaseIO {
+  /**
+   * @param {object} o
+   * @param {object} o.state the page state (form, run)
+   * @param {import("./case-panel.js").CasePanel} o.casePanel validation and loading
+   * @param {(caseObj: object) => void} o.requestRun runs a case (asks first if one is running)
+   */
+  constructor({ state, casePanel, requestRun }) {
+    this.state = state;
+    this.casePanel = casePanel;
+    this.requestRun = requestRun;
+    this.#wireFiles();
+    this.#wireLinks();
+  }
+
+  /** Loads a case file; a bad one leaves the current case as it is, with a message. */
+  async loadFile(file) {
+    let obj;
+    try {
+      const text = await file.text();
+      obj = JSON.parse(text);
+    } catch (e) {
+      showMessage(`Cannot load "${file.name}": it is not valid JSON (${e.message}). The current case is unchanged.`);
+      return;
+    }
+    const shape = checkCaseShape(obj);
+    if (shape) {
+      showMessage(`Cannot load "${file.name}": ${shape}. The current case is unchanged.`);
+      return;
+    }
+    const bad = this.casePanel.problems(obj);
+    if (bad) {
+      showMessage(`Cannot load "${file.name}": the case is not valid.\n${bad}\nThe current case is unchanged.`);
+      return;
+    }
+    hideMessage();
+    this.casePanel.loadForeign(obj);
+    showMessage(`Loaded "${file.name}".`, "info");
+  }
+
+  /** Opens a share link: restores the case and runs it; a bad link loads and runs nothing. */
+  async openShareLink(hash) {
+    let obj;
+    try {
+      obj = await decodeCaseHash(hash);
+    } catch (e) {
+      const why = e instanceof ShareLinkError ? e.message : String(e?.message ?? e);
+      showMessage(`Cannot open the share link: ${why}. Nothing was loaded or run.`);
+      setRunState(this.state.run ? document.body.dataset.runState : "idle");
+      return false;
+    }
+    const bad = this.casePanel.problems(obj);
+    if (bad) {
+      showMessage(`Cannot open the share link: its case is not valid.\n${bad}\nNothing was loaded or run.`);
+      return false;
+    }
+    hideMessage();
+    const valid = this.casePanel.loadForeign(obj);
+    if (valid) this.requestRun(valid);
+    return true;
+  }
+
+  #wireFiles() {
+    $("#load-case-btn").addEventListener("click", () => $("#case-file-input").click());
+    $("#case-file-input").addEventListener("change", (e) => {
+      const f = e.target.files?.[0];
+      if (f) this.loadFile(f);
+      e.target.value = "";
+    });
+    let depth = 0;
+    const overlay = $("#drop-overlay");
+    const hasFiles = (e) => [...(e.dataTransfer?.types ?? [])].includes("Files");
+    window.addEventListener("dragenter", (e) => { if (hasFiles(e)) { depth++; overlay.hidden = false; } });
+    window.addEventListener("dragleave", () => { depth = Math.max(0, depth - 1); if (depth === 0) overlay.hidden = true; });
+    window.addEventListener("dragover", (e) => { if (hasFiles(e)) e.preventDefault(); });
+    window.addEventListener("drop", (e) => {
+      if (!hasFiles(e)) return;
+      e.preventDefault();
+      depth = 0;
+      overlay.hidden = true;
+      const f = e.dataTransfer.files?.[0];
+      if (f) this.loadFile(f);
+    });
+    $("#save-case-btn").addEventListener("click", () => {
+      const { caseObj, errors } = this.state.form.readCase();
+      if (errors.length) {
+        showMessage("Some values do not parse yet (marked in the form); fix them to save the case.");
+        return;
+      }
+      download(`${safeName(caseObj.name)}.json`, JSON.stringify(caseObj, null, 2) + "\n", "application/json");
+    });
+  }
+
+  #wireLinks() {
+    $("#copy-link-btn").addEventListener("click", async () => {
+      const caseObj = this.casePanel.validate();
+      if (!caseObj) {
+        showMessage("The case has values to fix (marked in the form); a link is made of a valid case only.");
+        return;
+      }
+      const hash = await encodeCaseHash(caseObj);
+      const url = `${location.origin}${location.pathname}${location.search}#${hash}`;
+      history.replaceState(null, "", "#" + hash);
+      $("#share-box").hidden = false;
+      const input = $("#share-url");
+      input.value = url;
+      input.select();
+      try {
+        await navigator.clipboard.writeText(url);
+        $("#share-status").textContent = "Copied to the clipboard.";
+      } catch {
+        $("#share-status").textContent = "Copy it from the box (the clipboard was not available).";
+      }
+    });
+    window.addEventListener("hashchange", () => {
+      if (isShareHash(location.hash)) this.openShareLink(location.hash);
+    });
+  }
+}

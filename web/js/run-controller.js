@@ -1,0 +1,185 @@
+// The run controller: one module Web Worker (worker.js) per run entry, progress and ETA, cancel and completion; no DOM and no page imports: it reports through the hooks the page passes in.
+//
+// A run is a list of entries, each one worker and one Simulation(case_json, model):
+//   { key, model, caseObj, caseJson }
+// `key` names the entry in the run's maps (workers, status, hist, results, wakes); by
+// default there is one entry per model of the case and the key is the model's name, so a
+// third model is one more name in `solver.models`, and a sweep passes its own entries
+// (one per point and model, keys of its choosing) to `start`.
+//
+// Hooks (all optional), called in this order over a run's life:
+//   onStart(run)                 the run object exists, no worker yet (draw empty views)
+//   onStatus(run, key, status)   an entry's status changed (progress bar and label)
+//   onProgress(run, key)         new history samples arrived in run.hist[key]
+//   onEntryError(run, entry, message)  an entry stopped early
+//   onFinish(run)                every entry is done or stopped; run.t1, run.wallTimeS set
+//   onCancel(run, why)           the run was cancelled (`cancel(why)`)
+
+/** The history fields a worker sends for a case kind (worker.js posts the same ones). */
+export function historyFields(kind) {
+  return kind === "wing" ? ["time_s", "lift_n", "cl"] : ["azimuth_deg", "thrust_n", "torque_nm"];
+}
+
+/** The default entries of a case: one per model of `solver.models` (each once, in order). */
+export function modelEntries(caseObj, caseJson = JSON.stringify(caseObj)) {
+  return [...new Set(caseObj.solver.models)].map((model) => ({ key: model, model, caseObj, caseJson }));
+}
+
+export function fmtEta(s) {
+  if (!Number.isFinite(s)) return "…";
+  if (s < 60) return `${s.toFixed(0)} s`;
+  return `${Math.floor(s / 60)} min ${Math.round(s % 60)} s`;
+}
+
+/** An entry's progress for people: revolutions (rotors), steps, then the time taken or left. */
+export function progressText(caseObj, s, elapsedMs) {
+  const parts = [];
+  if (caseObj.kind === "rotor") {
+    const stepsPerRev = 360 / caseObj.solver.azimuth_step_deg;
+    parts.push(`rev ${(s.stepsDone / stepsPerRev).toFixed(1)}/${caseObj.solver.revolutions}`);
+  }
+  parts.push(`step ${s.stepsDone}/${s.totalSteps}`);
+  if (s.state === "done") parts.push(`done in ${(elapsedMs / 1000).toFixed(2)} s`);
+  else if (s.stepsDone > 0) parts.push(`${fmtEta(((s.totalSteps - s.stepsDone) * elapsedMs) / s.stepsDone / 1000)} left`);
+  return parts.join(" · ");
+}
+
+export class RunController {
+  /**
+   * @param {object} o
+   * @param {URL|string} o.workerUrl the module worker script (worker.js)
+   * @param {string} o.engineUrl the wasm engine's JS glue, which the workers import
+   * @param {object} [o.hooks] see the header
+   */
+  constructor({ workerUrl, engineUrl, hooks = {} }) {
+    this.workerUrl = workerUrl;
+    this.engineUrl = engineUrl;
+    this.hooks = hooks;
+    /** The run in progress or the last one; null before the first. */
+    this.run = null;
+    this.runsStarted = 0;
+  }
+
+  /** True while a run is going on. */
+  get active() {
+    return !!this.run?.active;
+  }
+
+  /**
+   * Starts a run of `caseObj` (the caller stops the one going on first, see `cancel`).
+   * @param {object[]} [entries] default: one per model of the case
+   */
+  start(caseObj, entries) {
+    const caseJson = JSON.stringify(caseObj);
+    entries ??= modelEntries(caseObj, caseJson);
+    const run = {
+      id: ++this.runsStarted,
+      caseObj,
+      caseJson,
+      kind: caseObj.kind,
+      models: entries.map((e) => e.key), // the entry keys: by default the models' names
+      entries,
+      active: true,
+      t0: performance.now(),
+      t1: null,
+      workers: {},
+      hist: {},
+      status: {},
+      results: {},
+      wakes: {},
+      wallTimeS: null,
+    };
+    for (const e of entries) {
+      run.status[e.key] = { model: e.model, stepsDone: 0, totalSteps: null, state: "starting", progress: 0, text: "starting…" };
+      run.hist[e.key] = Object.fromEntries(historyFields(e.caseObj.kind).map((f) => [f, []]));
+    }
+    this.run = run;
+    this.hooks.onStart?.(run);
+    for (const e of entries) {
+      const w = new Worker(this.workerUrl, { type: "module" });
+      run.workers[e.key] = w;
+      w.onmessage = (ev) => this.#onMessage(run, e, ev.data);
+      w.onerror = (ev) => this.#onMessage(run, e, { type: "error", model: e.model, message: ev.message || "the worker failed to start" });
+      w.postMessage({ type: "run", engineUrl: this.engineUrl, caseJson: e.caseJson, model: e.model, kind: e.caseObj.kind });
+    }
+    return run;
+  }
+
+  /** Stops the run going on (its workers at once); `why` goes into the unfinished entries' labels. */
+  cancel(why) {
+    const run = this.run;
+    if (!run?.active) return;
+    for (const [k, w] of Object.entries(run.workers)) if (run.status[k].state !== "done") w.terminate();
+    run.active = false;
+    for (const [k, s] of Object.entries(run.status)) {
+      if (s.state !== "done") {
+        s.state = "cancelled";
+        s.text = `${why} at step ${s.stepsDone}`;
+        this.hooks.onStatus?.(run, k, s);
+      }
+    }
+    this.hooks.onCancel?.(run, why);
+  }
+
+  #onMessage(run, entry, msg) {
+    if (this.run !== run || !run.active) return; // a stale message from a stopped run
+    const { key } = entry;
+    const s = run.status[key];
+    switch (msg.type) {
+      case "started":
+        s.totalSteps = msg.totalSteps;
+        s.state = "running";
+        s.text = progressText(entry.caseObj, s, 0);
+        this.hooks.onStatus?.(run, key, s);
+        break;
+      case "progress": {
+        s.stepsDone = msg.stepsDone;
+        s.totalSteps = msg.totalSteps;
+        s.progress = msg.totalSteps ? msg.stepsDone / msg.totalSteps : 0;
+        s.text = progressText(entry.caseObj, s, msg.elapsedMs);
+        this.hooks.onStatus?.(run, key, s);
+        const h = run.hist[key];
+        for (const k of Object.keys(h)) {
+          const add = msg.hist[k] ?? [];
+          h[k].length = msg.hist.from; // the worker says where its new samples start
+          for (const v of add) h[k].push(v);
+        }
+        this.hooks.onProgress?.(run, key);
+        break;
+      }
+      case "done": {
+        s.stepsDone = msg.stepsDone;
+        s.state = "done";
+        s.progress = 1;
+        s.elapsedMs = msg.elapsedMs;
+        s.text = progressText(entry.caseObj, s, msg.elapsedMs);
+        this.hooks.onStatus?.(run, key, s);
+        run.results[key] = JSON.parse(msg.resultJson);
+        run.wakes[key] = msg.wake;
+        run.workers[key].terminate();
+        this.#maybeFinish(run);
+        break;
+      }
+      case "error": {
+        s.state = "error";
+        s.text = msg.message;
+        this.hooks.onStatus?.(run, key, s);
+        if (msg.resultJson) {
+          try { run.results[key] = JSON.parse(msg.resultJson); } catch { /* keep what the plots have */ }
+        }
+        run.workers[key]?.terminate();
+        this.hooks.onEntryError?.(run, entry, msg.message);
+        this.#maybeFinish(run);
+        break;
+      }
+    }
+  }
+
+  #maybeFinish(run) {
+    if (Object.values(run.status).some((s) => s.state === "starting" || s.state === "running")) return;
+    run.active = false;
+    run.t1 = performance.now();
+    run.wallTimeS = (run.t1 - run.t0) / 1000;
+    this.hooks.onFinish?.(run);
+  }
+}

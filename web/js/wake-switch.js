@@ -1,0 +1,58 @@
+// The wake switch: which model's wake the 3D view shows, its info line and Save PNG; uses the DOM, export.js, plots.js's model labels and the WakeView (wake-view.js) it is given.
+import { $ } from "./dom.js";
+import { MODEL_LABELS } from "./plots.js";
+import { download, safeName } from "./export.js";
+
+export class WakeSwitch {
+  /**
+   * @param {import("./wake-view.js").WakeView} wakeView
+   * @param {() => object|null} currentRun the run in progress or the last one
+   */
+  constructor(wakeView, currentRun) {
+    this.wakeView = wakeView;
+    this.currentRun = currentRun;
+    for (const r of document.querySelectorAll('input[name="wake-model"]')) {
+      r.addEventListener("change", () => this.select(r.value));
+    }
+    $("#wake-png-btn").addEventListener("click", async () => {
+      const blob = await wakeView.pngBlob();
+      if (blob) download(`${safeName(currentRun()?.caseObj?.name)}-wake-${wakeView.shown}.png`, blob);
+    });
+  }
+
+  /** The model whose radio button is checked. */
+  selected() {
+    return document.querySelector('input[name="wake-model"]:checked')?.value ?? "usll";
+  }
+
+  /** Checks model `m` and shows its wake from the current run (or says there is none). */
+  select(m) {
+    for (const r of document.querySelectorAll('input[name="wake-model"]')) r.checked = r.value === m;
+    const run = this.currentRun();
+    if (!run?.wakes?.[m]) {
+      $("#wake-info").textContent = run ? `no ${MODEL_LABELS[m]} wake in this run` : "";
+      return;
+    }
+    this.wakeView.show(m);
+    const n = Math.floor(run.wakes[m].segments.length / 6);
+    $("#wake-info").textContent = `${MODEL_LABELS[m]}: ${n.toLocaleString("en-US")} segments`;
+  }
+
+  /** An empty view for a new run. */
+  clear() {
+    this.wakeView.clear();
+    $("#wake-info").textContent = "";
+  }
+
+  /** The models of `run` that have a result and a wake (one that stopped early has none), in the order they finished. */
+  modelsWithWake(run) {
+    return Object.keys(run.results).filter((m) => run.wakes[m]);
+  }
+
+  /** Hands the wakes of `models` to the view and shows the selected one (else the first). */
+  show(run, models) {
+    const first = models.includes(this.selected()) ? this.selected() : models[0];
+    for (const m of models) this.wakeView.setData(m, run.wakes[m]);
+    if (first) this.select(first);
+  }
+}
