@@ -2,6 +2,8 @@
 //! and every wake node stays finite, the last revolution's thrust stays within ±60% of the
 //! prescribed-wake mean (the 2/rev pitch alone swings it by about ±30%), the wake descends
 //! below the disk, and the mean thrust is within 5% of the prescribed wake's (issue 5).
+//! Both start impulsively (a free wake always does; the prescribed run is started so with
+//! `Simulation::new_impulsive` so that both have built 5 revolutions of wake).
 //! Shrunk to 10 sections and 10° steps so that the O(N²) free wake stays short.
 
 mod common;
@@ -16,7 +18,13 @@ fn free_wake_runs_five_revolutions() {
     c.solver.azimuth_step_deg = Some(10.0);
     c.solver.revolutions = Some(5.0);
     c.solver.wake_revolutions = Some(5.0);
-    let prescribed = run_rotor(&c, Model::Usll);
+    c.solver.convergence_tolerance = None;
+    let mut reference = Simulation::new_impulsive(&Case::Rotor(c.clone()), Model::Usll).unwrap();
+    reference.run().unwrap();
+    let prescribed = match reference.result() {
+        ullt::case::result::ModelResult::Rotor(r) => r,
+        _ => unreachable!(),
+    };
     c.solver.wake = WakeKind::Free;
     let mut sim = Simulation::new(&Case::Rotor(c.clone()), Model::Usll).unwrap();
     sim.run().unwrap();

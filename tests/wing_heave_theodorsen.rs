@@ -43,6 +43,7 @@ fn midspan_error(aspect_ratio: f64, model: Model) -> (f64, f64) {
         max_rows: usize::MAX,
         fine_rows: usize::MAX,
         probes: ChordProbes::new(4, ProbeSpacing::GaussJacobi),
+        influence: ullt::solver::Influence::Kernels,
     };
     let wake = setup::wing_wake(&c, &wing);
     let mut s = Solver::new(wing, setup::section_model(model), num, rho, wake);

@@ -3,10 +3,12 @@
 // The harness wraps Worker so the test sees every worker created and terminated.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { lightenRotorCase, summaryValues, waitRunEnd, withPresetPage } from "./page_harness.mjs";
+import { heavyRotorCase, lightenRotorCase, summaryValues, waitRunEnd, withPresetPage } from "./page_harness.mjs";
 
 test("cancel, then run again", { timeout: 900_000 }, async () => {
   await withPresetPage("bo105-hover", async (p) => {
+    // The preset converges in seconds now: make sure the run is long enough to cancel.
+    await heavyRotorCase(p);
     await p.click("#run-btn");
     // Wait for the first progress (steps done > 0 in some model), then cancel.
     await p.waitForFunction(() => Object.values(window.ulltPage.run.status).some((s) => s.stepsDone > 0), null, { timeout: 120_000 });

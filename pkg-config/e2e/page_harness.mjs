@@ -171,6 +171,14 @@ export async function choosePreset(page, name) {
  * fewer revolutions and a shorter wake (what a test compares is a native run of the same
  * case, or another page, so a light case checks the same thing).
  */
+/** Makes the loaded rotor case long (1° steps, 30 revolutions, no convergence stop): a run that is surely still going when a test acts on it. */
+export async function heavyRotorCase(page) {
+  await fillField(page, "solver.convergence_tolerance", "");
+  await fillField(page, "solver.azimuth_step_deg", "1");
+  await fillField(page, "solver.revolutions", "30");
+  await page.waitForFunction(() => !document.querySelector("#run-btn").disabled, null, { timeout: 10_000 });
+}
+
 export async function lightenRotorCase(page, { revolutions = "2", wakeRevolutions = "1", sections = "12", azimuthStepDeg = "10" } = {}) {
   await fillField(page, "solver.sections", sections);
   await fillField(page, "solver.azimuth_step_deg", azimuthStepDeg);

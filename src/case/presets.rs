@@ -27,10 +27,14 @@
 //!   0.318), inside the range of Sclavounos (1987).
 //!
 //! Rotor solver defaults (issue 5, seed "Numerical results"): both models, prescribed
-//! wake, 30 sections, 4 chord probes on Gauss-Jacobi nodes, 2.5° azimuth step,
-//! 5 revolutions, 4 wake revolutions, tolerance 1e-6, 50 iterations, Prandtl-Glauert on,
-//! Vatistas core of 0.1 chords; pitch axis at the quarter chord. Nothing here is tuned
-//! to hit a measured value.
+//! wake, 30 sections, 4 chord probes on Gauss-Jacobi nodes, 2.5° azimuth step, tolerance
+//! 1e-6, 50 iterations, Prandtl-Glauert on, Vatistas core of 0.1 chords; pitch axis at the
+//! quarter chord. Runs go on until the mean thrust of a revolution changes by less than
+//! 0.1% (`convergence_tolerance` 1e-3, at most 30 revolutions). The wake kept comes from
+//! the convergence study in the README (issue 10): the BO-105 in hover needs
+//! [`BO105_WAKE_REVOLUTIONS`] (20 revolutions: +1.0% thrust against 40), the proprotor,
+//! whose wake leaves at 103 m/s, [`PROPROTOR_WAKE_REVOLUTIONS`] (5: within 0.01% of 40).
+//! Nothing here is tuned to hit a measured value.
 
 use super::schema::*;
 
@@ -63,7 +67,12 @@ fn bailey_polar(lift_slope_per_rad: f64, mean_line: Option<&str>) -> Airfoil {
     }
 }
 
-fn rotor_solver() -> SolverSettings {
+/// Wake revolutions kept for the BO-105 presets (README convergence study).
+pub const BO105_WAKE_REVOLUTIONS: f64 = 20.0;
+/// Wake revolutions kept for the proprotor presets (README convergence study).
+pub const PROPROTOR_WAKE_REVOLUTIONS: f64 = 5.0;
+
+fn rotor_solver(wake_revolutions: f64) -> SolverSettings {
     SolverSettings {
         models: vec![Model::Usll, Model::Ll],
         wake: WakeKind::Prescribed,
@@ -71,8 +80,9 @@ fn rotor_solver() -> SolverSettings {
         chord_probes: 4,
         probe_spacing: ProbeSpacingSpec::GaussJacobi,
         azimuth_step_deg: Some(2.5),
-        revolutions: Some(5.0),
-        wake_revolutions: Some(5.0),
+        revolutions: Some(30.0),
+        wake_revolutions: Some(wake_revolutions),
+        convergence_tolerance: Some(1e-3),
         time_step_s: None,
         steps: None,
         wake_rows: None,
@@ -95,7 +105,8 @@ fn wing_solver(time_step_s: f64, steps: u32) -> SolverSettings {
         sections: 40,
         // A wing case has no speed of sound (see `validate`).
         compressibility: false,
-        ..rotor_solver()
+        convergence_tolerance: None,
+        ..rotor_solver(PROPROTOR_WAKE_REVOLUTIONS)
     }
 }
 
@@ -125,7 +136,7 @@ fn bo105(name: &str, motion: Motion) -> Case {
             collective_deg: 5.0,
         },
         motion,
-        solver: rotor_solver(),
+        solver: rotor_solver(BO105_WAKE_REVOLUTIONS),
     })
 }
 
@@ -156,7 +167,7 @@ fn proprotor(name: &str, motion: Motion) -> Case {
             collective_deg: 55.0,
         },
         motion,
-        solver: rotor_solver(),
+        solver: rotor_solver(PROPROTOR_WAKE_REVOLUTIONS),
     })
 }
 

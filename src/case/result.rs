@@ -25,6 +25,23 @@ pub struct Harmonic {
     pub thrust_phase_deg: f64,
 }
 
+/// How far a rotor run got toward a periodic state: the mean thrust of each revolution
+/// against the previous one's.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Convergence {
+    /// Revolutions run.
+    pub revolutions_run: f64,
+    /// `|T̄_last − T̄_previous| / |T̄_last|` over the last two full revolutions; null before
+    /// two have run.
+    pub last_relative_change: Option<f64>,
+    /// The case's `convergence_tolerance` (null: a fixed number of revolutions).
+    pub tolerance: Option<f64>,
+    /// True when the last two revolutions each changed the mean thrust by less than the
+    /// tolerance (with no tolerance: `DEFAULT_CONVERGENCE_TOLERANCE`, the presets' 1e-3, so
+    /// that a fixed-length run still says where it stands).
+    pub converged: bool,
+}
+
 /// One model's rotor result.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct RotorModelResult {
@@ -54,6 +71,8 @@ pub struct RotorModelResult {
     pub induced_angle_deg: Vec<f64>,
     /// Momentum-theory inflow used by the prescribed wake at the last step (m/s).
     pub wake_inflow_m_s: f64,
+    /// Revolution-to-revolution change of the mean thrust at the end of the run.
+    pub convergence: Convergence,
 }
 
 /// One model's wing result.

@@ -11,6 +11,10 @@ use serde::{Deserialize, Serialize};
 /// The schema version this engine reads and writes.
 pub const SCHEMA_VERSION: u32 = 1;
 
+/// The relative change of the mean thrust per revolution below which a rotor result calls
+/// itself converged when the case set no `convergence_tolerance` (the presets' value).
+pub const DEFAULT_CONVERGENCE_TOLERANCE: f64 = 1e-3;
+
 /// A case: a rotor or a fixed wing, told apart by `"kind"`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
@@ -217,6 +221,11 @@ pub struct SolverSettings {
     /// Rotor: revolutions to run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub revolutions: Option<f64>,
+    /// Rotor: stop once two revolutions in a row have each changed the mean thrust by less
+    /// than this fraction of it; `revolutions` is then the most that run. Absent: run
+    /// exactly `revolutions`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub convergence_tolerance: Option<f64>,
     /// Rotor: revolutions of wake kept behind each blade.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wake_revolutions: Option<f64>,

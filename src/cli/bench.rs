@@ -21,6 +21,7 @@
 use super::CliError;
 use crate::case::{presets, Case, Model};
 use crate::driver::Simulation;
+use crate::solver::Influence;
 use crate::wake::biot_savart::{induced_velocity, CoreModel, Segments};
 use glam::DVec3;
 use std::f64::consts::PI;
@@ -187,7 +188,13 @@ fn sections(case: &Case) -> u32 {
 
 /// Wall time of `model` alone on `case` (s), and the steps taken.
 fn time_model(case: &Case, model: Model) -> Result<(Timing, usize), CliError> {
+    time_model_by(case, model, Influence::Kernels)
+}
+
+/// [`time_model`] with the known wake's influence computed by `influence`.
+fn time_model_by(case: &Case, model: Model, influence: Influence) -> Result<(Timing, usize), CliError> {
     let mut sim = Simulation::new(case, model).map_err(CliError::usage)?;
+    sim.set_influence(influence);
     let cpu0 = thread_cpu_s();
     let start = Instant::now();
     let r = sim.run();
@@ -293,7 +300,23 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
         time_case(get("wing-elliptic")?, false)?,
         time_case(get("bo105-hover")?, true)?,
         time_case(get("bo105-pitch-2p")?, true)?,
+        time_case(get("proprotor-pitch-2p")?, true)?,
     ];
+    // Kernels against direct sums on one geometry: bo105-hover with the old presets'
+    // 5-revolution wake, 2 revolutions (the direct sums over the preset's 20-revolution
+    // wake would take minutes).
+    let mut same = get("bo105-hover")?;
+    if let Case::Rotor(r) = &mut same {
+        r.solver.convergence_tolerance = None;
+        r.solver.revolutions = Some(if quick { 0.5 } else { 2.0 });
+        r.solver.wake_revolutions = Some(if quick { 0.5 } else { 5.0 });
+    }
+    let mut speedup = Vec::new();
+    for model in [Model::Usll, Model::Ll] {
+        let (direct, _) = time_model_by(&same, model, Influence::Direct)?;
+        let (kernels, _) = time_model_by(&same, model, Influence::Kernels)?;
+        speedup.push((model, direct, kernels));
+    }
     let load_after = load_average();
 
     {
@@ -329,6 +352,13 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
                 "checksum": checksum,
             },
             "cases": cases_json,
+            "kernels_vs_direct": {
+                "case": same,
+                "models": speedup.iter().map(|(m, d, k)| serde_json::json!({
+                    "model": m.key(), "direct": timing_json(d), "kernels": timing_json(k),
+                    "direct_over_kernels": d.wall_s / k.wall_s,
+                })).collect::<Vec<_>>(),
+            },
         });
         let text = serde_json::to_string_pretty(&out).expect("bench JSON serializes");
         if let Some(path) = &json_out {
@@ -376,6 +406,32 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
         ));
     }
     s.push_str("(seconds; usll/ll on CPU time; both = both models as 'ullt run' runs them, one thread each)\n\n");
+    s.push_str(&format!(
+        "influence kernels vs direct Biot-Savart sums, {} ({} rev, {} wake rev, fixed length), one thread:\n",
+        same.name(),
+        opt(same.solver().revolutions, 1),
+        opt(same.solver().wake_revolutions, 1)
+    ));
+    for (m, d, k) in &speedup {
+        s.push_str(&format!(
+            "  {:<5} direct {:.3} s, kernels {:.3} s: {:.1} x\n",
+            m.key(),
+            d.wall_s,
+            k.wall_s,
+            d.wall_s / k.wall_s
+        ));
+    }
+    s.push('\n');
+    s.push_str("issue 10 targets (measured, not asserted): converged bo105-hover <= 1 s per model natively:\n");
+    for c in cases.iter().filter(|c| c.name == "bo105-hover") {
+        s.push_str(&format!(
+            "  USLL {:.2} s {}, LL {:.2} s {}\n",
+            c.usll.wall_s,
+            verdict(c.usll.wall_s <= 1.0),
+            c.ll.wall_s,
+            verdict(c.ll.wall_s <= 1.0)
+        ));
+    }
     s.push_str("issue 5 targets (measured, not asserted):\n");
     for c in &cases {
         if let Some(both) = c.both {

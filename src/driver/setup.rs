@@ -10,10 +10,11 @@ use crate::motion::{Harmonic, Profile};
 use crate::rotor::{Rotor, RotorInput};
 use crate::section::chord::{ChordProbes, ProbeSpacing};
 use crate::section::mean_line::MeanLine;
-use crate::solver::{Numerics, SectionModel};
+use crate::solver::{Influence, Numerics, SectionModel};
 use crate::wake::biot_savart::CoreModel;
 use crate::wake::model::{FreeWake, MomentumInflow, PrescribedWake, WakeModel};
 use crate::wing::{Planform, Wing, WingInput};
+use glam::DVec3;
 use std::f64::consts::PI;
 
 const DEG: f64 = PI / 180.0;
@@ -52,6 +53,7 @@ pub fn numerics(solver: &SolverSettings, dt: f64, max_rows: usize, fine_rows: us
         max_rows: max_rows.max(1),
         fine_rows,
         probes: ChordProbes::new(solver.chord_probes as usize, spacing),
+        influence: Influence::Kernels,
     }
 }
 
@@ -142,8 +144,15 @@ pub fn rotor_wake(case: &RotorCase, rotor: &Rotor, steps_per_rev: usize) -> Box<
     let momentum =
         MomentumInflow::new(rotor.rho, rotor.disk_area(), rotor.axial_speed, steps_per_rev, rotor.initial_inflow());
     match case.solver.wake {
-        WakeKind::Prescribed => Box::new(PrescribedWake::helix(rotor.freestream(), rotor.axis(), momentum)),
-        WakeKind::Free => Box::new(FreeWake { freestream: rotor.freestream(), momentum: Some(momentum) }),
+        WakeKind::Prescribed => {
+            Box::new(PrescribedWake::helix(rotor.freestream(), rotor.axis(), rotor.omega, momentum))
+        }
+        WakeKind::Free => Box::new(FreeWake {
+            freestream: rotor.freestream(),
+            axis: rotor.axis(),
+            spin: rotor.omega,
+            momentum: Some(momentum),
+        }),
     }
 }
 
@@ -184,7 +193,9 @@ pub fn wing(case: &WingCase) -> Wing {
 pub fn wing_wake(case: &WingCase, wing: &Wing) -> Box<dyn WakeModel> {
     match case.solver.wake {
         WakeKind::Prescribed => Box::new(PrescribedWake::carried(wing.freestream())),
-        WakeKind::Free => Box::new(FreeWake { freestream: wing.freestream(), momentum: None }),
+        WakeKind::Free => {
+            Box::new(FreeWake { freestream: wing.freestream(), axis: DVec3::Z, spin: 0.0, momentum: None })
+        }
     }
 }
 

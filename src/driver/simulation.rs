@@ -3,10 +3,10 @@
 //! file's model entry.
 
 use super::setup;
-use crate::case::result::{Harmonic, ModelResult, RevolutionMeans, RotorModelResult, WingModelResult};
-use crate::case::{Case, Model, RotorCase, WingCase};
+use crate::case::result::{Convergence, Harmonic, ModelResult, RevolutionMeans, RotorModelResult, WingModelResult};
+use crate::case::{Case, Model, RotorCase, WingCase, DEFAULT_CONVERGENCE_TOLERANCE};
 use crate::rotor::Rotor;
-use crate::solver::{Solver, SolverError};
+use crate::solver::{Influence, Solver, SolverError};
 use crate::wing::Wing;
 use std::f64::consts::PI;
 
@@ -34,32 +34,52 @@ pub struct Simulation {
     steps_per_rev: usize,
     /// Rotor: excitation frequencies (/rev) whose thrust harmonics the result reports.
     excitation_per_rev: Vec<f64>,
+    /// Rotor: stop when a revolution changes the mean thrust by less than this fraction.
+    convergence_tolerance: Option<f64>,
     history: History,
     error: Option<SolverError>,
 }
 
 impl Simulation {
-    /// Sets up `model` on a (validated) case.
+    /// Sets up `model` on a (validated) case. A rotor starts from a developed wake (see
+    /// `Solver::start_steady`), a wing impulsively.
     pub fn new(case: &Case, model: Model) -> Result<Self, String> {
         match case {
-            Case::Rotor(c) => Self::rotor(c, model),
+            Case::Rotor(c) => Self::rotor(c, model, true),
             Case::Wing(c) => Self::wing(c, model),
         }
     }
 
-    fn rotor(case: &RotorCase, model: Model) -> Result<Self, String> {
+    /// [`Self::new`], but a rotor too starts impulsively, its wake built from nothing (the
+    /// seed's start; for comparing with a free wake, which always starts so).
+    pub fn new_impulsive(case: &Case, model: Model) -> Result<Self, String> {
+        match case {
+            Case::Rotor(c) => Self::rotor(c, model, false),
+            Case::Wing(c) => Self::wing(c, model),
+        }
+    }
+
+    fn rotor(case: &RotorCase, model: Model, developed: bool) -> Result<Self, String> {
         let rotor = setup::rotor(case)?;
         let st = setup::rotor_stepping(case, rotor.omega);
         let mean_chord = rotor.chord.iter().sum::<f64>() / rotor.chord.len() as f64;
         let num = setup::numerics(&case.solver, st.dt, st.wake_rows, st.fine_rows, mean_chord);
         let wake = setup::rotor_wake(case, &rotor, st.steps_per_rev);
         let rho = rotor.rho;
+        let q0 = rotor.blade_element_q(wake.inflow());
+        let mut solver = Solver::new(rotor, setup::section_model(model), num, rho, wake);
+        // A rotor starts developed: the blade-element state with the momentum inflow, and
+        // the whole wake kept already shed on its helix (see `Solver::start_steady`).
+        if developed {
+            solver.start_steady(&q0);
+        }
         Ok(Self {
-            inner: Inner::Rotor(Box::new(Solver::new(rotor, setup::section_model(model), num, rho, wake))),
+            inner: Inner::Rotor(Box::new(solver)),
             model,
             total_steps: st.total_steps,
             steps_per_rev: st.steps_per_rev,
             excitation_per_rev: setup::excitation_per_rev(case),
+            convergence_tolerance: case.solver.convergence_tolerance,
             history: History::default(),
             error: None,
         })
@@ -79,9 +99,28 @@ impl Simulation {
             total_steps: total,
             steps_per_rev: 0,
             excitation_per_rev: Vec::new(),
+            convergence_tolerance: None,
             history: History::default(),
             error: None,
         })
+    }
+
+    /// Chooses kernels or direct sums for the known wake's influence (kernels by default;
+    /// see `solver::Influence`).
+    pub fn set_influence(&mut self, influence: Influence) {
+        match &mut self.inner {
+            Inner::Rotor(s) => s.set_influence(influence),
+            Inner::Wing(s) => s.set_influence(influence),
+        }
+    }
+
+    /// The known wake's influence at the next step by `influence` (see
+    /// `Solver::known_wake_influence`).
+    pub fn known_wake_influence(&mut self, influence: Influence) -> Vec<f64> {
+        match &mut self.inner {
+            Inner::Rotor(s) => s.known_wake_influence(influence),
+            Inner::Wing(s) => s.known_wake_influence(influence),
+        }
     }
 
     /// The model this run uses.
@@ -99,9 +138,45 @@ impl Simulation {
         self.history.time_s.len()
     }
 
-    /// True when all steps ran or the run stopped on an error.
+    /// True when all steps ran, a rotor met its convergence tolerance, or the run stopped
+    /// on an error.
     pub fn done(&self) -> bool {
-        self.error.is_some() || self.steps_done() >= self.total_steps
+        self.error.is_some() || self.steps_done() >= self.total_steps || self.converged()
+    }
+
+    /// The mean thrust of every full revolution so far (N; rotor).
+    fn revolution_means(&self) -> Vec<f64> {
+        if self.steps_per_rev == 0 {
+            return Vec::new();
+        }
+        let spr = self.steps_per_rev;
+        self.history.force.chunks_exact(spr).map(|c| c.iter().sum::<f64>() / spr as f64).collect()
+    }
+
+    /// `|T̄_k − T̄_{k−1}| / |T̄_k|` for every full revolution after the first (rotor).
+    fn relative_changes(&self) -> Vec<f64> {
+        self.revolution_means().windows(2).map(|w| (w[1] - w[0]).abs() / w[1].abs()).collect()
+    }
+
+    /// The relative change of the mean thrust over the last two full revolutions (rotor;
+    /// `None` before two).
+    pub fn last_relative_change(&self) -> Option<f64> {
+        self.relative_changes().last().copied()
+    }
+
+    /// True when the last two revolutions each changed the mean thrust by less than
+    /// `tolerance`. Two, not one: in the start transient the mean thrust overshoots, and
+    /// one revolution can land next to the previous one on its way back.
+    fn converged_within(&self, tolerance: f64) -> bool {
+        match self.relative_changes().as_slice() {
+            [.., a, b] => *a < tolerance && *b < tolerance,
+            _ => false,
+        }
+    }
+
+    /// True when the case asked to stop at convergence and the run got there.
+    fn converged(&self) -> bool {
+        self.convergence_tolerance.is_some_and(|t| self.converged_within(t))
     }
 
     /// The error that stopped the run, if any.
@@ -116,7 +191,7 @@ impl Simulation {
             return Err(e.clone());
         }
         let end = (self.steps_done() + max_steps).min(self.total_steps);
-        while self.steps_done() < end {
+        while self.steps_done() < end && !self.converged() {
             let r = match &mut self.inner {
                 Inner::Rotor(s) => s.step().map(|_| {
                     let (t, q) = s.system.totals(&s.last);
@@ -263,6 +338,13 @@ impl Simulation {
                     lift_n_per_m: s.last.lift.clone(),
                     induced_angle_deg: s.last.induced_angle.iter().map(|e| -e * 180.0 / PI).collect(),
                     wake_inflow_m_s: s.wake_model().inflow(),
+                    convergence: Convergence {
+                        revolutions_run: n as f64 / spr as f64,
+                        last_relative_change: self.last_relative_change(),
+                        tolerance: self.convergence_tolerance,
+                        converged: self
+                            .converged_within(self.convergence_tolerance.unwrap_or(DEFAULT_CONVERGENCE_TOLERANCE)),
+                    },
                 })
             }
             Inner::Wing(s) => {

@@ -182,6 +182,17 @@ impl Rotor {
         DVec3::Z
     }
 
+    /// Blade-element `Q` (rad) of every section with a uniform inflow `v` (m/s) through
+    /// the disk and no harmonics: `θ − φ0 − α_L0 − v cos φ0 / V`.
+    pub fn blade_element_q(&self, v: f64) -> Vec<f64> {
+        (0..self.r.len())
+            .map(|j| {
+                let phi0 = libm::atan2(self.axial_speed, self.omega * self.r[j]);
+                self.pitch[j] - phi0 - self.zero_lift_angle - v * libm::cos(phi0) / self.consts.speed[j]
+            })
+            .collect()
+    }
+
     /// Start value of the prescribed wake's inflow (m/s): blade-element thrust with a
     /// uniform inflow, iterated with momentum theory (a start guess only; the wake model
     /// replaces it with the inflow of the rotor's own thrust after the first revolution).
@@ -189,10 +200,9 @@ impl Rotor {
         let mut v = 0.0;
         for _ in 0..100 {
             let mut thrust = 0.0;
-            for j in 0..self.r.len() {
+            for (j, q) in self.blade_element_q(v).into_iter().enumerate() {
                 let vj = self.consts.speed[j];
                 let phi0 = libm::atan2(self.axial_speed, self.omega * self.r[j]);
-                let q = self.pitch[j] - phi0 - self.zero_lift_angle - v * libm::cos(phi0) / vj;
                 let lift = 0.5 * self.rho * vj * vj * self.chord[j] * self.consts.lift_factor[j] * q;
                 thrust += lift * libm::cos(phi0) * self.consts.width[j];
             }
@@ -278,5 +288,10 @@ impl LiftingSystem for Rotor {
 
     fn axial_force(&self, loads: &StepLoads) -> f64 {
         self.totals(loads).0
+    }
+
+    /// The lattice stays on the undisturbed-flow surface, which turns rigidly with the rotor.
+    fn rigid_spin(&self) -> Option<f64> {
+        Some(self.omega)
     }
 }

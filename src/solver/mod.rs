@@ -24,9 +24,14 @@
 //!    Newton correction with the exact Jacobian `K g₁ B`. It converges in one correction;
 //!    the loop still checks the change and errors when `max_iterations` is reached.
 //! 5. **Loads** ([`Solver::loads`]) with the converged `Γ_n`, and the sections' new states.
-//! 6. **Release and convect** ([`Solver::release_and_convect`]): the wake model releases
-//!    the trailing edge as a new row with ring strength `Γ_n` and moves the lattice to
-//!    `t_{n+1}`; then it hears the step's force ([`crate::wake::model::WakeModel::after_step`]).
+//! 6. **Release and convect**: the wake model hears the step's force
+//!    ([`crate::wake::model::WakeModel::after_step`]; a rotor's inflow changes at the end of
+//!    a revolution), then releases the trailing edge as a new row with ring strength `Γ_n`
+//!    and moves the lattice to `t_{n+1}` ([`Solver::release_and_convect`]).
+//!
+//! Phases 2 and 3 come from precomputed influence kernels when the wake is rigid in the
+//! blade frame (a prescribed wake; see `kernels.rs`), by direct Biot-Savart sums otherwise
+//! ([`Numerics::influence`] = [`Influence::Direct`] forces the sums: the reference).
 //!
 //! A step that fails leaves the solver at its last good state.
 //!
@@ -58,6 +63,7 @@
 //! `d̂ = (t̂ + ε n̂)/√(1+ε²)`, with `α = Q` less the camber's share.
 
 mod dense;
+mod kernels;
 mod model;
 mod ring;
 mod step;
@@ -144,6 +150,22 @@ pub trait LiftingSystem {
     /// The total force (N, all blades) of a step's loads along the wake axis: a rotor's
     /// thrust, a wing's lift. The wake model hears it after every step.
     fn axial_force(&self, loads: &StepLoads) -> f64;
+    /// `Some(Ω)` when the pose at time `t` is the pose at 0 turned by `Ω t` about `+z`
+    /// (points and vectors; the kinematic terms may vary): a rotor turning at `Ω`, a wing
+    /// (`Ω = 0`). With a rigid wake turning alike, the solver's influence kernels hold.
+    fn rigid_spin(&self) -> Option<f64> {
+        None
+    }
+}
+
+/// How the solver gets the velocity that the known wake induces on the blade.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Influence {
+    /// Precomputed influence kernels where the wake is rigid in the blade frame (a
+    /// prescribed wake on a rotor or a wing), direct Biot-Savart sums elsewhere.
+    Kernels,
+    /// Direct Biot-Savart sums over the lattice every step: the reference.
+    Direct,
 }
 
 /// Numerical settings of a run.
@@ -166,6 +188,8 @@ pub struct Numerics {
     pub fine_rows: usize,
     /// Chord probes (USLL).
     pub probes: ChordProbes,
+    /// Kernels or direct sums for the known wake's influence.
+    pub influence: Influence,
 }
 
 /// A run that cannot go on.

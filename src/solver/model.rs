@@ -81,6 +81,19 @@ impl SectionModel {
         }
     }
 
+    /// A section that has seen the constant input `q` forever: its state and `G` (the bound
+    /// circulation per `a0 β V b`). USLL: the steady states of `C` and `H` (`G = Q` up to
+    /// the fits' steady gains); LL: `G = Q`.
+    pub fn steady(self, fits: &SectionFits, q: f64) -> (SectionState, f64) {
+        match self {
+            SectionModel::Usll => {
+                let s = SectionState::steady(fits, q);
+                (s, s.bound_circulation(fits))
+            }
+            SectionModel::Ll => (SectionState::default(), q),
+        }
+    }
+
     /// True when the induced part of the apparent-mass integral enters the
     /// non-circulatory lift (USLL, seed Eq. 24); LL keeps only the blade's own motion.
     pub fn induced_apparent_mass(self) -> bool {

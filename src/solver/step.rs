@@ -3,29 +3,34 @@
 //! [`crate::solver`]).
 
 use super::dense::solve_dense;
-use super::{BladePose, BladeRing, LiftingSystem, Numerics, SectionModel, SolverError, StepLoads, FAR_FIELD_CHORDS};
+use super::kernels::Kernels;
+use super::{
+    BladePose, BladeRing, Influence, LiftingSystem, Numerics, SectionModel, SolverError, StepLoads, FAR_FIELD_CHORDS,
+};
 use crate::section::chord::ChordProbes;
 use crate::section::time_domain::{SectionFits, SectionState};
 use crate::wake::biot_savart::{self, CoreModel, Segments};
 use crate::wake::lattice::{trailed_strength, WakeLattice};
-use crate::wake::model::{InducedField, Release, WakeModel};
+use crate::wake::model::{InducedField, Release, RigidWake, WakeModel};
 use glam::{DMat3, DVec3};
 
 /// The time-marching solver for one sectional model on one lifting system.
 pub struct Solver<S: LiftingSystem> {
     /// The wing or rotor.
     pub system: S,
-    model: SectionModel,
-    num: Numerics,
+    pub(super) model: SectionModel,
+    pub(super) num: Numerics,
     fits: SectionFits,
     /// Probe positions/weights actually used (LL: the 3/4-chord point).
-    probes: ChordProbes,
+    pub(super) probes: ChordProbes,
     states: Vec<SectionState>,
     gamma: Vec<f64>,
     i_ind_prev: Option<Vec<f64>>,
     /// The wake of blade 0.
     pub wake: WakeLattice,
     wake_model: Box<dyn WakeModel>,
+    /// Influence kernels of the rigid wake, when the kernel path is on.
+    pub(super) kernels: Option<Kernels>,
     step: usize,
     pose: BladePose,
     /// Loads of the last converged step.
@@ -60,6 +65,7 @@ impl<S: LiftingSystem> Solver<S> {
             i_ind_prev: None,
             wake: WakeLattice::default(),
             wake_model,
+            kernels: None,
             step: 0,
             pose,
             last: StepLoads::default(),
@@ -97,6 +103,85 @@ impl<S: LiftingSystem> Solver<S> {
         self.wake_model.as_ref()
     }
 
+    /// Starts from a steady state instead of an impulsive start: every section as if its
+    /// `Q` had been `q[j]` (rad) forever, the bound circulation that goes with it, and a
+    /// wake of `max_rows` rows already shed with that circulation, laid where the wake
+    /// model starts ([`WakeModel::initial_layout`]: the prescribed helix). A rotor started
+    /// so needs no revolutions to build its wake, only a few to correct the guess.
+    /// Returns false (and changes nothing) where the wake has no start layout or keeps
+    /// every row.
+    pub fn start_steady(&mut self, q: &[f64]) -> bool {
+        let Some(rigid) = self.wake_model.initial_layout() else {
+            return false;
+        };
+        if self.step > 0 || self.num.max_rows == usize::MAX || q.len() != self.gamma.len() {
+            return false;
+        }
+        let sec = self.system.sections();
+        for (j, &qj) in q.iter().enumerate() {
+            let (state, g) = self.model.steady(&self.fits, qj);
+            self.states[j] = state;
+            self.gamma[j] = sec.lift_factor[j] * sec.speed[j] * sec.semichord[j] * g;
+        }
+        let te = self.pose.te.clone();
+        for _ in 0..self.num.max_rows {
+            self.wake.release(&te, &self.gamma, self.num.max_rows);
+        }
+        for (i, row) in self.wake.rows.iter_mut().enumerate() {
+            rigid.lay_row(&te, i, i + 1, self.num.dt, &mut row.pos);
+        }
+        true
+    }
+
+    /// Chooses how the known wake's influence is computed from the next step on.
+    pub fn set_influence(&mut self, influence: Influence) {
+        self.num.influence = influence;
+    }
+
+    /// The known wake's normal-velocity samples `w_old[j·N_C + k]` (dimensionless) at the
+    /// pose of the next step, computed by `influence` (kernels fall back to direct sums
+    /// where they do not apply). For checking one path against the other.
+    pub fn known_wake_influence(&mut self, influence: Influence) -> Vec<f64> {
+        let t_new = (self.step + 1) as f64 * self.num.dt;
+        let mut pose = self.pose.clone();
+        self.system.pose(t_new, &mut pose);
+        let pts = self.probe_points(&pose);
+        let line = pose.line_points();
+        let saved = self.num.influence;
+        self.num.influence = influence;
+        let w = match self.refresh_kernels(&pose, &pts, &line) {
+            true => self.kernel_influence(self.kernels.as_ref().expect("refreshed"), &pose, &pts, &line),
+            false => self.old_wake_influence(&pose, &pts, &line),
+        };
+        self.num.influence = saved;
+        w
+    }
+
+    /// Brings the kernels up to the wake as it is now, (re)building them for `pose` when
+    /// the wake's epoch changed; false when the kernel path does not apply.
+    fn refresh_kernels(&mut self, pose: &BladePose, pts: &[DVec3], line: &[DVec3]) -> bool {
+        let Some(rigid) = self.rigid_wake() else {
+            return false;
+        };
+        let mut k = match self.kernels.take() {
+            Some(k) if k.epoch == rigid.epoch => k,
+            _ => self.new_kernels(pose, pts, line, &rigid),
+        };
+        self.extend_kernels(&mut k, pose, pts, line, &rigid, self.wake.len());
+        self.kernels = Some(k);
+        true
+    }
+
+    /// The wake's rigid geometry when the kernel path applies: kernels asked for, a rigid
+    /// wake, and a system whose pose turns at the wake's rate.
+    fn rigid_wake(&self) -> Option<RigidWake> {
+        if self.num.influence != Influence::Kernels {
+            return None;
+        }
+        let rigid = self.wake_model.rigid()?;
+        (self.system.rigid_spin() == Some(rigid.spin)).then_some(rigid)
+    }
+
     /// Advances one time step (phases 1–6 of the module docs). On error the solver stays
     /// at its last good state.
     pub fn step(&mut self) -> Result<(), SolverError> {
@@ -107,9 +192,15 @@ impl<S: LiftingSystem> Solver<S> {
         self.system.pose(t_new, &mut pose);
         let pts = self.probe_points(&pose);
         let line = pose.line_points();
-        // 2–3. What the known wake and the unknown new row induce.
-        let w_old = self.old_wake_influence(&pose, &pts, &line);
-        let a = self.new_row_influence(&pose, &pts, &line);
+        // 2–3. What the known wake and the unknown new row induce: from kernels where the
+        //      wake is rigid in the blade frame, by direct sums otherwise.
+        let (w_old, a) = match self.refresh_kernels(&pose, &pts, &line) {
+            true => {
+                let k = self.kernels.as_ref().expect("refreshed");
+                (self.kernel_influence(k, &pose, &pts, &line), k.new_row.clone())
+            }
+            false => (self.old_wake_influence(&pose, &pts, &line), self.new_row_influence(&pose, &pts, &line)),
+        };
         // 4. The bound circulation.
         let circ = self.solve_circulation(&pose, &w_old, &a, step_no)?;
         // 5. Loads and the sections' new states.
@@ -118,17 +209,18 @@ impl<S: LiftingSystem> Solver<S> {
         self.states = states;
         self.i_ind_prev = Some(i_ind);
         self.gamma = circ.gamma;
-        // 6. The wake moves on.
+        // 6. The wake model hears the step's force (a rotor's inflow may change), then the
+        //    wake moves on.
+        self.wake_model.after_step(self.system.axial_force(&loads));
         self.release_and_convect(&pose);
         self.pose = pose;
         self.step += 1;
-        self.wake_model.after_step(self.system.axial_force(&loads));
         self.last = loads;
         Ok(())
     }
 
     /// The probe points of every section of blade 0 in `pose`, section-major.
-    fn probe_points(&self, pose: &BladePose) -> Vec<DVec3> {
+    pub(super) fn probe_points(&self, pose: &BladePose) -> Vec<DVec3> {
         let sec = self.system.sections();
         let mut pts = Vec::with_capacity(sec.len() * self.probes.len());
         for j in 0..sec.len() {
@@ -139,14 +231,11 @@ impl<S: LiftingSystem> Solver<S> {
         pts
     }
 
-    /// Phase 2: `w_old[j·nc + k]`, the dimensionless normal velocity at probe `(j, k)` from
-    /// every filament whose strength is known: blade 0's own trailed wake sampled on its
-    /// lifting line, the other blades' trailed wakes along the chord, and for a model that
-    /// samples the shed wake every blade's shed filaments at the probes.
+    /// Phase 2 by direct sums: `w_old[j·nc + k]`, the dimensionless normal velocity at
+    /// probe `(j, k)` from every filament whose strength is known (see
+    /// [`Self::sample_known`]).
     fn old_wake_influence(&self, pose: &BladePose, pts: &[DVec3], line: &[DVec3]) -> Vec<f64> {
-        let sec = self.system.sections();
-        let n = sec.len();
-        let nc = self.probes.len();
+        let n = self.system.sections().len();
         let rc = self.num.core_radius;
         let mut trailed = Segments::with_capacity(self.wake.segment_count() + n);
         self.wake.trailed(&pose.te, rc, self.num.fine_rows, &mut trailed);
@@ -154,21 +243,45 @@ impl<S: LiftingSystem> Solver<S> {
         if self.model.samples_shed_wake() {
             self.wake.shed(&pose.te, rc, self.num.fine_rows, &mut shed);
         }
+        let mut w = vec![0.0; n * self.probes.len()];
+        self.sample_known(pose, pts, line, &trailed, &shed, &mut w);
+        w
+    }
+
+    /// Adds to `w[j·nc + k]` the dimensionless normal velocity at probe `(j, k)` induced
+    /// by blade 0's wake filaments `trailed` and `shed` on every blade: its own trailed
+    /// filaments sampled on its lifting line, the other blades' along the chord (far ones
+    /// linear), and the shed filaments of every blade at the probes.
+    pub(super) fn sample_known(
+        &self,
+        pose: &BladePose,
+        pts: &[DVec3],
+        line: &[DVec3],
+        trailed: &Segments,
+        shed: &Segments,
+        w: &mut [f64],
+    ) {
+        let sec = self.system.sections();
+        let n = sec.len();
+        let nc = self.probes.len();
         let images = self.system.images();
         let cm = self.num.core_model;
-        let mut w_old = vec![0.0; n * nc];
         let far = FAR_FIELD_CHORDS * 2.0 * sec.semichord.iter().fold(0.0f64, |a, &b| a.max(b));
         let mut on_chord = vec![DVec3::ZERO; nc];
         for j in 0..n {
             let v = sec.speed[j];
-            let own = biot_savart::induced_velocity(line[j], &trailed, cm);
+            let own =
+                if trailed.is_empty() { DVec3::ZERO } else { biot_savart::induced_velocity(line[j], trailed, cm) };
             let half = pose.t_hat[j] * sec.semichord[j];
             for k in 0..nc {
                 let mut u = own;
                 if !shed.is_empty() {
-                    u += induced_on_images(images, pts[j * nc + k], &shed, cm);
+                    u += induced_on_images(images, pts[j * nc + k], shed, cm);
                 }
-                w_old[j * nc + k] = u.dot(pose.n_hat[j]) / v;
+                w[j * nc + k] += u.dot(pose.n_hat[j]) / v;
+            }
+            if trailed.is_empty() {
+                continue;
             }
             for r in &images[1..] {
                 on_chord.iter_mut().for_each(|u| *u = DVec3::ZERO);
@@ -177,25 +290,91 @@ impl<S: LiftingSystem> Solver<S> {
                     rt * pose.mid[j],
                     rt * half,
                     &self.probes.xi,
-                    &trailed,
+                    trailed,
                     cm,
                     far,
                     &mut on_chord,
                 );
                 for k in 0..nc {
-                    w_old[j * nc + k] += (*r * on_chord[k]).dot(pose.n_hat[j]) / v;
+                    w[j * nc + k] += (*r * on_chord[k]).dot(pose.n_hat[j]) / v;
                 }
             }
         }
-        w_old
+    }
+
+    /// [`Self::sample_known`] filament by filament: column `s` of the result (`n N_C`
+    /// values, `[s · n N_C + j · N_C + k]`) is what segment `s` of `segs` alone adds at
+    /// probe `(j, k)`, sampled as a trailed filament (`shed = false`) or a shed one. The
+    /// influence kernels are built from these columns.
+    pub(super) fn sample_each(
+        &self,
+        pose: &BladePose,
+        pts: &[DVec3],
+        line: &[DVec3],
+        segs: &Segments,
+        shed: bool,
+    ) -> Vec<f64> {
+        let sec = self.system.sections();
+        let n = sec.len();
+        let nc = self.probes.len();
+        let np = n * nc;
+        let images = self.system.images();
+        let cm = self.num.core_model;
+        let far = FAR_FIELD_CHORDS * 2.0 * sec.semichord.iter().fold(0.0f64, |a, &b| a.max(b));
+        let mut out = vec![0.0; segs.len() * np];
+        let mut buf = vec![DVec3::ZERO; segs.len() * nc];
+        for j in 0..n {
+            let v = sec.speed[j];
+            let nh = pose.n_hat[j];
+            for s in 0..segs.len() {
+                let (a, b, g, rc) = segs.get(s);
+                let col = &mut out[s * np + j * nc..s * np + (j + 1) * nc];
+                if shed {
+                    for (k, o) in col.iter_mut().enumerate() {
+                        let p = pts[j * nc + k];
+                        let mut u = DVec3::ZERO;
+                        for r in images {
+                            u += *r * biot_savart::segment_velocity(r.transpose() * p, a, b, g, cm, rc);
+                        }
+                        *o += u.dot(nh) / v;
+                    }
+                } else {
+                    let own = biot_savart::segment_velocity(line[j], a, b, g, cm, rc).dot(nh) / v;
+                    col.iter_mut().for_each(|o| *o += own);
+                }
+            }
+            if shed {
+                continue;
+            }
+            let half = pose.t_hat[j] * sec.semichord[j];
+            for r in &images[1..] {
+                let rt = r.transpose();
+                biot_savart::induced_on_chord_each(
+                    rt * pose.mid[j],
+                    rt * half,
+                    &self.probes.xi,
+                    segs,
+                    cm,
+                    far,
+                    &mut buf,
+                );
+                for s in 0..segs.len() {
+                    for k in 0..nc {
+                        out[s * np + j * nc + k] += (*r * buf[s * nc + k]).dot(nh) / v;
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// Phase 3: `a[(j,k)·n + m]`, the dimensionless normal velocity at probe `(j,k)` per unit
     /// `Γ_m`, from the filaments that carry `Γ_m` this step: the blade ring's chordwise
     /// sides (own blade: sampled on the lifting line), the other blades' bound vortices and
     /// sides, and for a model that samples the shed wake the newest shed vortex on every
-    /// blade's trailing edge.
-    fn new_row_influence(&self, pose: &BladePose, pts: &[DVec3], line: &[DVec3]) -> Vec<f64> {
+    /// blade's trailing edge. It depends on the pose alone (kept with the kernels when
+    /// the pose turns rigidly).
+    pub(super) fn new_row_influence(&self, pose: &BladePose, pts: &[DVec3], line: &[DVec3]) -> Vec<f64> {
         let n = self.system.sections().len();
         let nc = self.probes.len();
         let rc = self.num.core_radius;

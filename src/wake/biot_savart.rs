@@ -252,6 +252,44 @@ pub fn induced_velocity_many(points: &[DVec3], segs: &Segments, model: CoreModel
     }
 }
 
+/// [`induced_on_chord`] segment by segment: `out[s · xi.len() + k]` is set to the velocity
+/// that segment `s` alone induces at probe `k` (far segments: linear between `ξ = ±1/2`,
+/// as there). Summed over `s` it is `induced_on_chord`'s result up to rounding; the
+/// solver's influence kernels are built from it.
+pub fn induced_on_chord_each(
+    mid: DVec3,
+    half_chord: DVec3,
+    xi: &[f64],
+    segs: &Segments,
+    model: CoreModel,
+    far: f64,
+    out: &mut [DVec3],
+) {
+    let nc = xi.len();
+    assert_eq!(out.len(), segs.len() * nc);
+    let far2 = far * far;
+    let p_lo = mid - half_chord * 0.5;
+    let p_hi = mid + half_chord * 0.5;
+    for (i, o) in out.chunks_exact_mut(nc).enumerate() {
+        let a = DVec3::new(segs.ax[i], segs.ay[i], segs.az[i]);
+        let b = DVec3::new(segs.bx[i], segs.by[i], segs.bz[i]);
+        let r0 = b - a;
+        let t = segs.terms[i];
+        let is_far = (a - mid).length_squared() > far2 && (b - mid).length_squared() > far2 && t.inv_l2 * far2 > 1.0;
+        if is_far {
+            let u_lo = kernel(p_lo, a, r0, t, model);
+            let u_hi = kernel(p_hi, a, r0, t, model);
+            for (ok, &x) in o.iter_mut().zip(xi) {
+                *ok = u_lo * (0.5 - x) + u_hi * (0.5 + x);
+            }
+        } else {
+            for (ok, &x) in o.iter_mut().zip(xi) {
+                *ok = kernel(mid + half_chord * x, a, r0, t, model);
+            }
+        }
+    }
+}
+
 /// Velocities induced by `segs` at chord probes `probes[k] = mid + xi[k] · half_chord`
 /// (`half_chord` = b t̂), adding into `out[k]`. Segments farther than `far` (m) from the
 /// mid-chord point (both ends, and shorter than `far`) vary slowly along the chord: they

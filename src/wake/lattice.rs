@@ -24,6 +24,7 @@
 use crate::wake::biot_savart::Segments;
 use glam::DVec3;
 use std::collections::VecDeque;
+use std::ops::Range;
 
 /// The most rows merged into one far-wake filament (16 rows: 40° of a 2.5° rotor run, a
 /// polygon whose induced velocity differs from the circle's by under 2%).
@@ -49,6 +50,33 @@ pub fn trailed_strength(gamma: &[f64], k: usize) -> f64 {
     let left = if k > 0 { gamma[k - 1] } else { 0.0 };
     let right = if k < gamma.len() { gamma[k] } else { 0.0 };
     left - right
+}
+
+/// How `rows` wake rows (newest first) are grouped for the induced velocity on the blades.
+/// The first `fine` rows (one revolution, for a rotor) stay single; beyond, rows are merged
+/// in groups whose size doubles with every further `fine` rows of age, up to
+/// [`MAX_MERGE`]: the far wake, whose velocity at the blades varies slowly, is represented
+/// by longer filaments at a cost that grows only slowly with its length. A group's size
+/// depends only on the age of its first row, so the groups of a shorter wake are those of
+/// a longer one, the last possibly cut short.
+pub fn groups(rows: usize, fine: usize) -> Vec<Range<usize>> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < rows {
+        let end = (i + group_size(i, fine)).min(rows);
+        out.push(i..end);
+        i = end;
+    }
+    out
+}
+
+/// The size of the group whose first row is row `i` (see [`groups`]).
+pub fn group_size(i: usize, fine: usize) -> usize {
+    if fine == 0 || i < fine {
+        1
+    } else {
+        (1usize << (i / fine).min(10)).min(MAX_MERGE)
+    }
 }
 
 /// The wake of one lifting line.
@@ -78,39 +106,32 @@ impl WakeLattice {
         }
     }
 
-    /// The rows that make the filaments. The first `fine` rows (one revolution, for a
-    /// rotor) are kept; beyond, rows are merged in groups whose size doubles with every
-    /// further `fine` rows of age, up to [`MAX_MERGE`]: the far wake, whose velocity at the
-    /// blades varies slowly, is represented by longer filaments at a cost that grows only
-    /// slowly with its length. Returns `(last row of the group, ring strength)`: a group
-    /// carries the mean of its rings' strengths over the merged panel (the same trailed
-    /// circulation per unit length of wake; the group's shed circulation lands on its last row).
-    fn coarse_rows(&self, fine: usize) -> Vec<(usize, Vec<f64>)> {
-        let m = self.rows.len();
-        let mut out = Vec::with_capacity(m);
-        let mut i = 0;
-        while i < m {
-            let group = if fine == 0 || i < fine { 1 } else { (1usize << (i / fine).min(10)).min(MAX_MERGE) };
-            let end = (i + group).min(m);
-            let n = (end - i) as f64;
-            let mut g = vec![0.0; self.rows[i].gamma.len()];
-            for row in self.rows.range(i..end) {
-                for (a, b) in g.iter_mut().zip(&row.gamma) {
-                    *a += b / n;
+    /// The rows that make the filaments, merged in the groups of [`groups`]. Returns
+    /// `(rows of the group, ring strength)`: a group carries the mean of its rings'
+    /// strengths over the merged panel (the same trailed circulation per unit length of
+    /// wake; the group's shed circulation lands on its last row).
+    pub fn coarse_rows(&self, fine: usize) -> Vec<(Range<usize>, Vec<f64>)> {
+        groups(self.rows.len(), fine)
+            .into_iter()
+            .map(|r| {
+                let n = r.len() as f64;
+                let mut g = vec![0.0; self.rows[r.start].gamma.len()];
+                for row in self.rows.range(r.clone()) {
+                    for (a, b) in g.iter_mut().zip(&row.gamma) {
+                        *a += b / n;
+                    }
                 }
-            }
-            out.push((end - 1, g));
-            i = end;
-        }
-        out
+                (r, g)
+            })
+            .collect()
     }
 
     /// Appends the wake's trailed filaments, given the current trailing edge `te` (`W_0`);
     /// rows beyond the first `fine` are merged (see `coarse_rows`).
     pub fn trailed(&self, te: &[DVec3], rc: f64, fine: usize, out: &mut Segments) {
         let mut ahead: &[DVec3] = te;
-        for (i, gamma) in self.coarse_rows(fine) {
-            let row = &self.rows[i];
+        for (group, gamma) in self.coarse_rows(fine) {
+            let row = &self.rows[group.end - 1];
             for (k, (&a, &b)) in ahead.iter().zip(&row.pos).enumerate() {
                 let g = trailed_strength(&gamma, k);
                 if g != 0.0 {
@@ -136,7 +157,7 @@ impl WakeLattice {
             }
         }
         for w in rows.windows(2) {
-            let (row, g_row) = (&self.rows[w[0].0], &w[0].1);
+            let (row, g_row) = (&self.rows[w[0].0.end - 1], &w[0].1);
             let g_next = &w[1].1;
             for j in 0..sections {
                 let g = g_next[j] - g_row[j];

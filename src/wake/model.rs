@@ -6,9 +6,10 @@
 //!
 //! * [`PrescribedWake`]: every node moves with `u∞ − v â` (`â` the axis along which the
 //!   system pushes the air back, i.e. the thrust or lift direction; `v` the descent
-//!   inflow). For a rotor this is the helical surface of momentum theory, `v` updated from
-//!   the last revolution's mean thrust ([`MomentumInflow`]); for a wing `v = 0` and the
-//!   wake is a flat sheet carried by the freestream.
+//!   inflow). For a rotor this is the helical surface of momentum theory, `v` updated at
+//!   the end of every revolution from its mean thrust ([`MomentumInflow`]); for a wing
+//!   `v = 0` and the wake is a flat sheet carried by the freestream. The rows are laid by
+//!   age ([`RigidWake`]), so the solver can use precomputed influence kernels.
 //! * [`FreeWake`]: every node moves with the freestream plus the velocity that all
 //!   filaments induce there (second-order Adams-Bashforth, Euler for a row's first move).
 //!
@@ -18,7 +19,6 @@
 
 use super::lattice::WakeLattice;
 use glam::DVec3;
-use std::collections::VecDeque;
 
 /// The row a step releases, and the step it moves over.
 pub struct Release<'a> {
@@ -52,6 +52,17 @@ pub trait WakeModel: Send {
     /// The momentum-theory inflow (m/s) the model holds now (0 where there is none). The
     /// prescribed rotor wake descends with it; the free wake only reports it.
     fn inflow(&self) -> f64;
+    /// The wake's geometry when it is rigid in the blade frame (rows placed by age alone),
+    /// so that its influence on the blade can be built once per epoch; `None` (the free
+    /// wake) when the rows move with the flow.
+    fn rigid(&self) -> Option<RigidWake> {
+        None
+    }
+    /// Where a run that starts from a developed wake lays its rows: the rigid geometry
+    /// (a free wake starts from the prescribed helix of its start inflow).
+    fn initial_layout(&self) -> Option<RigidWake> {
+        self.rigid()
+    }
 }
 
 /// Momentum-theory inflow (m/s) for thrust `t` (N) on disk area `area` (m²) in axial flight
@@ -61,8 +72,9 @@ pub fn momentum_inflow(thrust: f64, rho: f64, area: f64, v_inf: f64) -> f64 {
     -0.5 * v_inf + libm::sqrt(0.25 * v_inf * v_inf + t / (2.0 * rho * area))
 }
 
-/// The momentum inflow of a rotor, recomputed after every step from the mean thrust of
-/// the last `window` steps (one revolution) once that many have run.
+/// The momentum inflow of a rotor, recomputed at the end of every revolution (`window`
+/// steps) from that revolution's mean thrust. Between updates it holds still, so a
+/// prescribed wake built on it keeps one geometry for a whole revolution.
 #[derive(Clone, Debug)]
 pub struct MomentumInflow {
     /// Air density (kg/m³).
@@ -75,81 +87,124 @@ pub struct MomentumInflow {
     pub window: usize,
     /// The inflow now (m/s); its start value is the caller's estimate.
     pub inflow: f64,
-    thrusts: VecDeque<f64>,
+    steps: usize,
+    sum: f64,
 }
 
 impl MomentumInflow {
     /// Starts from `initial` (m/s).
     pub fn new(rho: f64, area: f64, axial_speed: f64, window: usize, initial: f64) -> Self {
-        Self { rho, area, axial_speed, window, inflow: initial, thrusts: VecDeque::new() }
+        Self { rho, area, axial_speed, window: window.max(1), inflow: initial, steps: 0, sum: 0.0 }
     }
 
-    /// Takes one step's thrust (N).
-    pub fn push(&mut self, thrust: f64) {
-        self.thrusts.push_back(thrust);
-        if self.thrusts.len() > self.window {
-            self.thrusts.pop_front();
+    /// Takes one step's thrust (N); true when this step closed a revolution and the
+    /// inflow was recomputed.
+    pub fn push(&mut self, thrust: f64) -> bool {
+        self.sum += thrust;
+        self.steps += 1;
+        if !self.steps.is_multiple_of(self.window) {
+            return false;
         }
-        if self.thrusts.len() == self.window {
-            let mean = self.thrusts.iter().sum::<f64>() / self.window as f64;
-            self.inflow = momentum_inflow(mean, self.rho, self.area, self.axial_speed);
+        let mean = self.sum / self.window as f64;
+        self.sum = 0.0;
+        self.inflow = momentum_inflow(mean, self.rho, self.area, self.axial_speed);
+        true
+    }
+}
+
+/// A wake whose rows, seen from the blade, sit where their age alone puts them: every node
+/// left the trailing edge and has moved since with one uniform `velocity` while the system
+/// turned at `spin` about `+z` (0 for a wing). Influence kernels built on it hold until its
+/// `epoch` changes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RigidWake {
+    /// The velocity every node has moved with (m/s), inertial frame.
+    pub velocity: DVec3,
+    /// The system's rotation rate about `+z` (rad/s).
+    pub spin: f64,
+    /// Counts the re-layings of the wake: equal epochs, equal geometry.
+    pub epoch: u64,
+}
+
+impl RigidWake {
+    /// Lays a row: the trailing-edge points `te` turned back by `turn_steps` steps of the
+    /// system's rotation, then carried for `age_steps` steps (time step `dt`). A row
+    /// released `i` steps before the trailing edge `te` was posed, seen one step later
+    /// (as the solver sees it), is `(turn_steps, age_steps) = (i, i + 1)`.
+    pub fn lay_row(&self, te: &[DVec3], turn_steps: usize, age_steps: usize, dt: f64, out: &mut [DVec3]) {
+        let angle = -self.spin * (turn_steps as f64 * dt);
+        let (s, c) = (libm::sin(angle), libm::cos(angle));
+        let shift = self.velocity * (age_steps as f64 * dt);
+        for (o, p) in out.iter_mut().zip(te) {
+            *o = DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z) + shift;
         }
     }
 }
 
-/// A wake carried by a prescribed, uniform velocity `u∞ − v â`.
+/// A wake carried by a prescribed, uniform velocity `u∞ − v â`, laid rigidly: every row
+/// sits on the helix (rotor) or the flat sheet (wing) of the velocity in force now. When a
+/// rotor's momentum inflow changes (once per revolution) the whole wake is laid again on
+/// the new helix, so the wake never remembers the start transient's descent rates.
 #[derive(Clone, Debug)]
 pub struct PrescribedWake {
     /// Freestream (m/s), inertial frame.
     pub freestream: DVec3,
     /// Unit vector of the thrust (the wake descends along `−axis`).
     pub axis: DVec3,
+    /// The system's rotation rate about `+z` (rad/s): the rotor speed, 0 for a wing.
+    pub spin: f64,
     /// Where the descent `v` comes from: a rotor's momentum inflow, or none (`v = 0`).
     pub momentum: Option<MomentumInflow>,
+    epoch: u64,
 }
 
 impl PrescribedWake {
-    /// A rotor's helical wake: descends at the momentum inflow of its own thrust.
-    pub fn helix(freestream: DVec3, axis: DVec3, momentum: MomentumInflow) -> Self {
-        Self { freestream, axis, momentum: Some(momentum) }
+    /// A rotor's helical wake, turning at `spin`: descends at the momentum inflow of its
+    /// own thrust.
+    pub fn helix(freestream: DVec3, axis: DVec3, spin: f64, momentum: MomentumInflow) -> Self {
+        Self { freestream, axis, spin, momentum: Some(momentum), epoch: 0 }
     }
 
     /// A wake that the freestream carries away (fixed wings).
     pub fn carried(freestream: DVec3) -> Self {
-        Self { freestream, axis: DVec3::Z, momentum: None }
+        Self { freestream, axis: DVec3::Z, spin: 0.0, momentum: None, epoch: 0 }
     }
 
-    /// The velocity (m/s) that moves a node at `p`.
+    /// The velocity (m/s) of every node.
     ///
     /// A helical vortex sheet moves at the mean of the velocities on its two sides: `v`
     /// between the disk's `v` … the far wake's `2v` inside and 0 outside (Joukowsky's
     /// cylinder; with its vortex density `N_b Γ/pitch` it induces exactly `v` at the disk).
-    pub fn velocity(&self, _p: DVec3) -> DVec3 {
+    pub fn velocity(&self) -> DVec3 {
         self.freestream - self.axis * self.inflow()
     }
 }
 
 impl WakeModel for PrescribedWake {
-    /// Releases the new row, then moves every row with the explicit midpoint rule.
+    /// Releases the new row, then lays every row where its age puts it
+    /// ([`RigidWake::lay_row`]) for the time the solver will pose the blade next.
     fn advance(&mut self, lattice: &mut WakeLattice, release: &Release, _field: &dyn InducedField) {
-        let dt = release.dt;
         lattice.release(release.te, release.gamma, release.max_rows);
-        for row in lattice.rows.iter_mut() {
-            for p in row.pos.iter_mut() {
-                let half = *p + self.velocity(*p) * (0.5 * dt);
-                *p += self.velocity(half) * dt;
-            }
+        let rigid = self.rigid().expect("a prescribed wake is rigid");
+        for (i, row) in lattice.rows.iter_mut().enumerate() {
+            rigid.lay_row(release.te, i, i + 1, release.dt, &mut row.pos);
         }
     }
 
     fn after_step(&mut self, axial_force: f64) {
         if let Some(m) = &mut self.momentum {
-            m.push(axial_force);
+            if m.push(axial_force) {
+                self.epoch += 1;
+            }
         }
     }
 
     fn inflow(&self) -> f64 {
         self.momentum.as_ref().map_or(0.0, |m| m.inflow)
+    }
+
+    fn rigid(&self) -> Option<RigidWake> {
+        Some(RigidWake { velocity: self.velocity(), spin: self.spin, epoch: self.epoch })
     }
 }
 
@@ -158,7 +213,11 @@ impl WakeModel for PrescribedWake {
 pub struct FreeWake {
     /// Freestream (m/s), inertial frame.
     pub freestream: DVec3,
-    /// A rotor's momentum inflow, tracked for the result only.
+    /// Unit vector of the thrust, for the start layout.
+    pub axis: DVec3,
+    /// The system's rotation rate about `+z` (rad/s), for the start layout.
+    pub spin: f64,
+    /// A rotor's momentum inflow, tracked for the result and the start layout only.
     pub momentum: Option<MomentumInflow>,
 }
 
@@ -205,5 +264,13 @@ impl WakeModel for FreeWake {
 
     fn inflow(&self) -> f64 {
         self.momentum.as_ref().map_or(0.0, |m| m.inflow)
+    }
+
+    /// None: a free wake starts impulsively and builds its own wake. (Started from the
+    /// prescribed helix, the bo105-pitch-2p test case loses 12% of its mean thrust in 5
+    /// revolutions, against 6% impulsively: how a free wake should start is the free-wake
+    /// issue's study.)
+    fn initial_layout(&self) -> Option<RigidWake> {
+        None
     }
 }

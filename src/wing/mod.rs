@@ -178,4 +178,8 @@ impl LiftingSystem for Wing {
     fn axial_force(&self, loads: &StepLoads) -> f64 {
         self.lift(loads)
     }
+    /// The lattice stays on the plane of the wing, which does not move.
+    fn rigid_spin(&self) -> Option<f64> {
+        Some(0.0)
+    }
 }

@@ -37,6 +37,11 @@ function solverGroup(isRotor) {
       num("solver.azimuth_step_deg", "Azimuth step", "deg"),
       num("solver.revolutions", "Revolutions", "rev"),
       num("solver.wake_revolutions", "Wake kept", "rev"),
+      num("solver.convergence_tolerance", "Converge to", "ΔT/T per rev", {
+        optional: true,
+        placeholder: "off",
+        hint: "stop once two revolutions each change the mean thrust by less than this; Revolutions is then the cap",
+      }),
     );
   } else {
     items.push(

@@ -21,6 +21,7 @@ export function summaryRows(run) {
       row(`Thrust ${n}/rev amplitude (N)`, `thrust_${n}p_amplitude_n`, (r) => h(r).amplitude, 2);
       row(`Thrust ${n}/rev phase (deg)`, `thrust_${n}p_phase_deg`, (r) => h(r).phaseDeg, 1);
     }
+    row("Wake convergence", "convergence", (r) => convergenceText(r.convergence), null);
     row("Thrust range, last rev (N)", "thrust_range_n", (r) => {
       const idx = lastRevolution(r.azimuth_deg);
       if (!idx.length) return NaN;
@@ -41,6 +42,18 @@ export function summaryRows(run) {
   return rows;
 }
 
+/**
+ * "converged (0.02%/rev)" or "still changing 1.3%/rev" from a rotor result's convergence
+ * block: the change of the mean thrust over the last two revolutions.
+ */
+export function convergenceText(c) {
+  if (!c) return undefined;
+  const change = c.last_relative_change;
+  if (change === null || change === undefined) return `${c.revolutions_run} rev: too short to tell`;
+  const pct = `${(100 * change).toPrecision(2)}%/rev`;
+  return c.converged ? `converged after ${c.revolutions_run} rev (${pct})` : `still changing ${pct} after ${c.revolutions_run} rev`;
+}
+
 /** Fills #summary-table for `run` ("–" for a model without a result yet). */
 export function renderSummary(run) {
   $("#summary-note").textContent = run.kind === "wing" ? "(last quarter of the run)" : "(last revolution)";
@@ -58,6 +71,10 @@ export function renderSummary(run) {
     for (const m of run.models) {
       const res = run.results[m];
       const v = res ? r.fn(res, m) : undefined;
+      if (typeof v === "string") {
+        tr.append(cell("td", v, { "data-model": m, "data-text": v }));
+        continue;
+      }
       const ok = typeof v === "number" && Number.isFinite(v);
       // data-value keeps every digit (String(x) round-trips), the text is rounded for people.
       tr.append(cell("td", ok ? v.toFixed(r.digits) : "–", ok ? { "data-model": m, "data-value": String(v) } : { "data-model": m }));

@@ -1,0 +1,81 @@
+//! The influence kernels of a rigid wake (`solver/kernels.rs`) give the direct Biot-Savart
+//! sums' numbers: the known wake's normal velocity at every probe agrees to 1e-10 relative
+//! (of the largest sample) on the same geometry, while the wake grows, once it is full and
+//! after the rotor's inflow changed (a new epoch); and whole runs agree to 1e-9 relative
+//! in thrust (wing: lift). Both paths evaluate the same filaments with the same function
+//! (`Solver::sample_known`), so only the summation order differs: rounding.
+//! Shrunk cases (12 sections, 10° steps) keep the direct sums short.
+
+mod common;
+use common::*;
+use ullt::case::{Case, Model};
+use ullt::driver::Simulation;
+use ullt::solver::Influence;
+
+fn relative_gap(a: &[f64], b: &[f64]) -> f64 {
+    let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let gap = a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+    gap / scale
+}
+
+fn small_rotor(name: &str) -> Case {
+    let mut c = rotor_preset(name);
+    c.solver.sections = 12;
+    c.solver.azimuth_step_deg = Some(10.0);
+    c.solver.revolutions = Some(4.0);
+    c.solver.wake_revolutions = Some(3.0);
+    Case::Rotor(c)
+}
+
+#[test]
+fn kernel_samples_equal_direct_sums() {
+    for name in ["bo105-pitch-2p", "proprotor-axial"] {
+        let case = small_rotor(name);
+        for model in [Model::Usll, Model::Ll] {
+            let mut sim = Simulation::new(&case, model).unwrap();
+            let mut worst: f64 = 0.0;
+            // Steps 1 (empty wake), 20 (growing, cut group), 36, 37 (an inflow update:
+            // a new epoch), 110 (full wake, 3 revolutions kept).
+            for stop in [0, 19, 35, 36, 109] {
+                sim.advance(stop - sim.steps_done()).unwrap();
+                let k = sim.known_wake_influence(Influence::Kernels);
+                let d = sim.known_wake_influence(Influence::Direct);
+                if d.iter().all(|x| *x == 0.0) {
+                    assert!(k.iter().all(|x| *x == 0.0), "{name} {model:?}: empty wake");
+                    continue;
+                }
+                let gap = relative_gap(&k, &d);
+                worst = worst.max(gap);
+                assert!(gap < 1e-10, "{name} {model:?} after {stop} steps: kernels differ by {gap:e}");
+            }
+            println!("{name} {model:?}: largest relative gap kernels vs direct {worst:.2e}");
+        }
+    }
+}
+
+#[test]
+fn kernel_runs_equal_direct_runs() {
+    let rotor = small_rotor("bo105-pitch-2p");
+    let mut wing = wing_preset("wing-heave");
+    wing.solver.sections = 16;
+    wing.solver.steps = Some(120);
+    for case in [rotor, Case::Wing(wing)] {
+        for model in [Model::Usll, Model::Ll] {
+            let mut fast = Simulation::new(&case, model).unwrap();
+            let mut slow = Simulation::new(&case, model).unwrap();
+            slow.set_influence(Influence::Direct);
+            fast.run().unwrap();
+            slow.run().unwrap();
+            let h = |s: &Simulation| -> Vec<f64> {
+                let j = s.history_json();
+                let key = if j.get("thrust_n").is_some() { "thrust_n" } else { "lift_n" };
+                j[key].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect()
+            };
+            let (a, b) = (h(&fast), h(&slow));
+            assert_eq!(a.len(), b.len());
+            let gap = relative_gap(&a, &b);
+            println!("{} {model:?}: {} steps, largest relative gap {gap:.2e}", case.name(), a.len());
+            assert!(gap < 1e-9, "{} {model:?}: kernel run differs from direct by {gap:e}", case.name());
+        }
+    }
+}
