@@ -1,0 +1,177 @@
+//! Rotor-case checks: the blade (radius, cutout, chord, twist, airfoil and mean line), the
+//! operation (with the tip Mach number limit) and the pitch and flap motion.
+
+use super::checker::Checker;
+use super::ranges::*;
+use crate::case::schema::{Airfoil, Motion, Operation, RotorCase, RotorSpec};
+use crate::section::mean_line::MeanLine;
+
+impl Checker {
+    pub(super) fn rotor_case(&mut self, case: &RotorCase) {
+        self.schema_version(case.schema_version);
+        let radius_ok = self.rotor_spec(&case.rotor);
+        self.operation(&case.operation, &case.rotor, radius_ok, case.solver.compressibility);
+        self.motion(&case.motion, &case.rotor, radius_ok);
+        self.solver_common(&case.solver);
+        self.solver_rotor(&case.solver);
+    }
+
+    /// Returns true when radius and cutout are usable for the dependent checks.
+    fn rotor_spec(&mut self, r: &RotorSpec) -> bool {
+        self.int("rotor.blades", r.blades, BLADES);
+        let radius_ok = self.real("rotor.radius_m", r.radius_m, RADIUS_M);
+        let big_r = r.radius_m;
+        let cutout_ok = if radius_ok {
+            let range = Interval::closed_open(0.0, ROOT_CUTOUT_FRACTION * big_r, "m");
+            let ok = self.real("rotor.root_cutout_m", r.root_cutout_m, range);
+            if !ok && r.root_cutout_m.is_finite() {
+                if let Some(e) = self.errors.last_mut() {
+                    e.message.push_str(&format!(" (0.9 R, R = {} m)", fmt_f64(big_r)));
+                }
+            }
+            ok
+        } else {
+            self.finite("rotor.root_cutout_m", r.root_cutout_m)
+        };
+        let usable = radius_ok && cutout_ok;
+
+        // Chord: one form, within (0, R/2].
+        let chord_range = Interval::open_closed(0.0, CHORD_FRACTION_OF_RADIUS * big_r, "m");
+        match (&r.chord_m, &r.chord_table_m) {
+            (Some(_), Some(_)) => self.err("rotor.chord_m", "", "give chord_m or chord_table_m, not both"),
+            (None, None) => self.err("rotor.chord_m", "", "missing: give chord_m (constant) or chord_table_m"),
+            (Some(c), None) => {
+                if usable {
+                    if !self.real("rotor.chord_m", *c, chord_range) && c.is_finite() {
+                        self.note_last(" (R/2)");
+                    }
+                } else {
+                    self.real("rotor.chord_m", *c, Interval::open_closed(0.0, f64::MAX, "m"));
+                }
+            }
+            (None, Some(t)) => {
+                if usable {
+                    self.table("rotor.chord_table_m", t, r.root_cutout_m, big_r, "the tip radius", chord_range);
+                }
+            }
+        }
+
+        // Twist: one form.
+        match (&r.twist_deg_per_m, &r.twist_table_deg) {
+            (Some(_), Some(_)) => {
+                self.err("rotor.twist_deg_per_m", "", "give twist_deg_per_m or twist_table_deg, not both")
+            }
+            (None, None) => {
+                self.err("rotor.twist_deg_per_m", "", "missing: give twist_deg_per_m (linear) or twist_table_deg")
+            }
+            (Some(rate), None) => {
+                if self.finite("rotor.twist_deg_per_m", *rate) && usable {
+                    let total = rate.abs() * (big_r - r.root_cutout_m);
+                    if total > MAX_TOTAL_TWIST_DEG {
+                        self.err(
+                            "rotor.twist_deg_per_m",
+                            fmt_f64(*rate),
+                            format!(
+                                "total twist |rate|·(R − cutout) = {:.1} deg must be at most {} deg",
+                                total,
+                                fmt_f64(MAX_TOTAL_TWIST_DEG)
+                            ),
+                        );
+                    }
+                }
+                if let Some(z) = r.twist_zero_station_m {
+                    if radius_ok {
+                        self.real("rotor.twist_zero_station_m", z, Interval::closed(0.0, big_r, "m"));
+                    } else {
+                        self.finite("rotor.twist_zero_station_m", z);
+                    }
+                }
+            }
+            (None, Some(t)) => {
+                if r.twist_zero_station_m.is_some() {
+                    self.err(
+                        "rotor.twist_zero_station_m",
+                        fmt_f64(r.twist_zero_station_m.unwrap_or(f64::NAN)),
+                        "only with twist_deg_per_m: a twist table is relative to the collective as written",
+                    );
+                }
+                if usable {
+                    let range = Interval::closed(-MAX_TOTAL_TWIST_DEG, MAX_TOTAL_TWIST_DEG, "deg");
+                    self.table("rotor.twist_table_deg", t, r.root_cutout_m, big_r, "the tip radius", range);
+                }
+            }
+        }
+
+        self.real("rotor.pitch_axis_chord_fraction", r.pitch_axis_chord_fraction, PITCH_AXIS_CHORD_FRACTION);
+        self.airfoil("rotor.airfoil", &r.airfoil);
+        usable
+    }
+
+    fn airfoil(&mut self, path: &str, a: &Airfoil) {
+        self.real(&format!("{path}.lift_slope_per_rad"), a.lift_slope_per_rad, LIFT_SLOPE_PER_RAD);
+        self.real(&format!("{path}.zero_lift_angle_deg"), a.zero_lift_angle_deg, ZERO_LIFT_ANGLE_DEG);
+        if let Some(name) = &a.mean_line {
+            if let Err(why) = check_mean_line(name) {
+                self.err(format!("{path}.mean_line"), format!("{name:?}"), why);
+            } else if a.zero_lift_angle_deg != 0.0 && a.zero_lift_angle_deg.is_finite() {
+                self.err(
+                    format!("{path}.zero_lift_angle_deg"),
+                    fmt_f64(a.zero_lift_angle_deg),
+                    "must be 0 (or absent) with a mean_line: the mean line sets the zero-lift angle",
+                );
+            }
+        }
+        self.real(&format!("{path}.cd0"), a.cd0, CD0);
+        self.real(&format!("{path}.cd1_per_rad"), a.cd1_per_rad, CD1_PER_RAD);
+        self.real(&format!("{path}.cd2_per_rad2"), a.cd2_per_rad2, CD2_PER_RAD2);
+    }
+
+    fn operation(&mut self, o: &Operation, r: &RotorSpec, radius_ok: bool, compressibility: bool) {
+        let rpm_ok = self.real("operation.rpm", o.rpm, RPM);
+        let v_ok = self.real("operation.axial_speed_m_s", o.axial_speed_m_s, AXIAL_SPEED_M_S);
+        self.real("operation.air_density_kg_m3", o.air_density_kg_m3, AIR_DENSITY_KG_M3);
+        let a_ok = self.real("operation.speed_of_sound_m_s", o.speed_of_sound_m_s, SPEED_OF_SOUND_M_S);
+        self.real("operation.collective_deg", o.collective_deg, COLLECTIVE_DEG);
+        if compressibility && rpm_ok && v_ok && a_ok && radius_ok {
+            let omega_r = o.rpm * std::f64::consts::PI / 30.0 * r.radius_m;
+            let mach = libm::sqrt(omega_r * omega_r + o.axial_speed_m_s * o.axial_speed_m_s) / o.speed_of_sound_m_s;
+            if mach >= MAX_TIP_MACH {
+                self.err(
+                    "operation.rpm",
+                    fmt_f64(o.rpm),
+                    format!("tip Mach number √((ΩR)² + V∞²)/a = {mach:.3} must be below {MAX_TIP_MACH} with compressibility on"),
+                );
+            }
+        }
+    }
+
+    fn motion(&mut self, m: &Motion, r: &RotorSpec, radius_ok: bool) {
+        self.harmonic_count("motion.pitch", m.pitch.len());
+        for (i, h) in m.pitch.iter().enumerate() {
+            self.real(&format!("motion.pitch[{i}].amplitude_deg"), h.amplitude_deg, PITCH_AMPLITUDE_DEG);
+            self.real(&format!("motion.pitch[{i}].per_rev"), h.per_rev, PER_REV);
+            self.finite(&format!("motion.pitch[{i}].phase_deg"), h.phase_deg);
+        }
+        self.harmonic_count("motion.flap", m.flap.len());
+        for (i, h) in m.flap.iter().enumerate() {
+            let f = format!("motion.flap[{i}].tip_amplitude_m");
+            if radius_ok {
+                let range = Interval::closed(0.0, FLAP_TIP_FRACTION_OF_RADIUS * r.radius_m, "m");
+                if !self.real(&f, h.tip_amplitude_m, range) && h.tip_amplitude_m.is_finite() {
+                    self.note_last(" (0.2 R)");
+                }
+            } else {
+                self.finite(&f, h.tip_amplitude_m);
+            }
+            self.real(&format!("motion.flap[{i}].per_rev"), h.per_rev, PER_REV);
+            self.finite(&format!("motion.flap[{i}].phase_deg"), h.phase_deg);
+        }
+    }
+}
+
+/// Accepts exactly the mean-line names the section model reads
+/// ([`MeanLine::from_name`]: `"naca23012"`, `"naca230"`, 4-digit `"nacaMPXX"`, `"flat"`),
+/// so that validation and the solver cannot drift apart.
+fn check_mean_line(name: &str) -> Result<(), String> {
+    MeanLine::from_name(name).map(|_| ()).map_err(|why| format!("not a mean line the section model knows: {why}"))
+}
