@@ -420,3 +420,27 @@ fn mean_line_names() {
         refused(&json, "rotor.airfoil.mean_line", bad, "section model knows");
     }
 }
+
+#[test]
+fn convergence_tolerance_is_a_positive_rotor_setting() {
+    refused(
+        &edited("bo105-hover", |v| v["solver"]["convergence_tolerance"] = json!(0.0)),
+        "solver.convergence_tolerance",
+        "0",
+        "(0, 0.1]",
+    );
+    refused(
+        &edited("bo105-hover", |v| v["solver"]["convergence_tolerance"] = json!(0.5)),
+        "solver.convergence_tolerance",
+        "0.5",
+        "(0, 0.1]",
+    );
+    refused(
+        &edited("wing-elliptic", |v| v["solver"]["convergence_tolerance"] = json!(1e-3)),
+        "solver.convergence_tolerance",
+        "0.001",
+        "rotor setting",
+    );
+    let ok = edited("bo105-hover", |v| v["solver"]["convergence_tolerance"] = json!(1e-5));
+    assert!(parse_case(&ok).is_ok());
+}

@@ -121,6 +121,10 @@ pub const AZIMUTH_STEP_DEG: Interval = Interval::open_closed(0.0, 30.0, "deg");
 pub const REVOLUTIONS: Interval = Interval::open_closed(0.0, 200.0, "rev");
 /// Revolutions of wake kept.
 pub const WAKE_REVOLUTIONS: Interval = Interval::open_closed(0.0, 50.0, "rev");
+/// Relative change of the mean thrust per revolution that ends a rotor run: above 0.1 the
+/// start transient alone would pass it; any positive value below is accepted
+/// (`revolutions` caps the run).
+pub const CONVERGENCE_TOLERANCE: Interval = Interval::open_closed(0.0, 0.1, "");
 /// Normalized change in circulation that ends a step's iteration.
 pub const TOLERANCE: Interval = Interval::open_closed(0.0, 0.1, "");
 /// Iteration limit per step.

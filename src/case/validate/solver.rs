@@ -45,6 +45,9 @@ impl Checker {
         }
         self.required("solver.revolutions", s.revolutions, REVOLUTIONS, "rotors");
         self.required("solver.wake_revolutions", s.wake_revolutions, WAKE_REVOLUTIONS, "rotors");
+        if let Some(t) = s.convergence_tolerance {
+            self.real("solver.convergence_tolerance", t, CONVERGENCE_TOLERANCE);
+        }
         let wing_only = "a wing setting; a rotor uses azimuth_step_deg, revolutions and wake_revolutions";
         if let Some(v) = s.time_step_s {
             self.err("solver.time_step_s", fmt_f64(v), wing_only);
@@ -81,6 +84,9 @@ impl Checker {
         }
         if let Some(v) = s.revolutions {
             self.err("solver.revolutions", fmt_f64(v), rotor_only);
+        }
+        if let Some(v) = s.convergence_tolerance {
+            self.err("solver.convergence_tolerance", fmt_f64(v), "a rotor setting; a wing runs its given steps");
         }
         if let Some(v) = s.wake_revolutions {
             self.err("solver.wake_revolutions", fmt_f64(v), rotor_only);
