@@ -23,18 +23,35 @@ function run(c) {
 const fmt = (x, d = 1) => x.toFixed(d);
 
 console.log("### Rotor presets (full size, both models)\n");
-console.log("| preset | model | mean T (N) | mean Q (N m) | 1st harmonic at excitation: amplitude (N), phase (deg) |");
-console.log("|---|---|---|---|---|");
+console.log("| preset | model | mean T (N) | mean Q (N m) | 1st harmonic at excitation: amplitude (N), phase (deg) | revolutions run (last change) |");
+console.log("|---|---|---|---|---|---|");
 for (const name of ["bo105-hover", "bo105-pitch-1p", "bo105-pitch-2p", "bo105-pitch-4p", "bo105-flap-2p", "proprotor-axial", "proprotor-pitch-2p"]) {
   const r = run(preset(name));
   for (const m of ["usll", "ll"]) {
     const x = r.models[m];
     const h = x.harmonics.map((h) => `${h.per_rev}/rev: ${fmt(h.thrust_amplitude_n)}, ${fmt(h.thrust_phase_deg)}`).join("; ") || "—";
-    console.log(`| ${name} | ${m.toUpperCase()} | ${fmt(x.mean_last_rev.thrust_n)} | ${fmt(x.mean_last_rev.torque_nm)} | ${h} |`);
+    const cv = x.convergence;
+    const conv = `${cv.revolutions_run} (${(100 * cv.last_relative_change).toPrecision(2)}%)${cv.converged ? "" : " not converged"}`;
+    console.log(`| ${name} | ${m.toUpperCase()} | ${fmt(x.mean_last_rev.thrust_n)} | ${fmt(x.mean_last_rev.torque_nm)} | ${h} | ${conv} |`);
   }
 }
 
-console.log("\n### Convergence (bo105-hover, USLL unless noted; mean over the last revolution)\n");
+console.log("\n### Wake kept (run until two revolutions each change the mean thrust by < 1e-4; USLL)\n");
+console.log("| preset | wake revolutions kept | mean T (N) | mean Q (N m) | revolutions run |");
+console.log("|---|---|---|---|---|");
+for (const name of ["bo105-hover", "proprotor-axial"]) {
+  for (const wr of [5, 10, 15, 20, 30, 40]) {
+    const c = preset(name);
+    c.solver.models = ["usll"];
+    c.solver.wake_revolutions = wr;
+    c.solver.revolutions = 40;
+    c.solver.convergence_tolerance = 1e-4;
+    const x = run(c).models.usll;
+    console.log(`| ${name} | ${wr} | ${fmt(x.mean_last_rev.thrust_n)} | ${fmt(x.mean_last_rev.torque_nm, 2)} | ${x.convergence.revolutions_run} |`);
+  }
+}
+
+console.log("\n### Convergence (bo105-hover as the preset runs it, USLL unless noted; mean over the last revolution)\n");
 console.log("| varied | value | mean T (N) | mean Q (N m) |");
 console.log("|---|---|---|---|");
 const variant = (label, value, edit, name = "bo105-hover", model = "usll") => {
@@ -47,8 +64,7 @@ const variant = (label, value, edit, name = "bo105-hover", model = "usll") => {
 };
 for (const s of [15, 30, 45]) variant("sections", s, (c) => (c.solver.sections = s));
 for (const st of [5, 2.5, 1.25]) variant("azimuth step (deg)", st, (c) => (c.solver.azimuth_step_deg = st));
-for (const rv of [5, 10, 15]) variant("revolutions run = wake kept", rv, (c) => { c.solver.revolutions = rv; c.solver.wake_revolutions = rv; });
-for (const wr of [2, 3.5, 5]) variant("wake revolutions kept (5 run)", wr, (c) => (c.solver.wake_revolutions = wr));
+for (const t of [1e-2, 1e-3, 1e-4]) variant("convergence tolerance", t, (c) => (c.solver.convergence_tolerance = t));
 for (const p of [1, 2, 4, 8]) variant("chord probes, bo105-pitch-2p", p, (c) => (c.solver.chord_probes = p), "bo105-pitch-2p");
 variant("chord probes, bo105-pitch-2p, uniform", 16, (c) => { c.solver.chord_probes = 16; c.solver.probe_spacing = "uniform"; }, "bo105-pitch-2p");
 variant("far-wake merging off", "—", (c) => (c.solver.far_wake_coarsening = false));

@@ -66,6 +66,15 @@ pub fn validate_case(case_json: &str) -> String {
     verdict.to_string()
 }
 
+/// The cost model's prediction for a case (see `driver::cost::estimate_json`), JSON;
+/// throws with the case's errors.
+#[wasm_bindgen]
+pub fn estimate_json(case_json: &str) -> Result<String, JsError> {
+    let case = parse_case(case_json)
+        .map_err(|e| JsError::new(&e.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; ")))?;
+    crate::driver::cost::estimate_json(&case).map(|v| v.to_string()).map_err(|e| JsError::new(&e))
+}
+
 /// One model's run of a case, stepped from JavaScript (a worker calls `advance` in chunks
 /// and posts progress between them).
 #[wasm_bindgen]

@@ -41,7 +41,7 @@ fn midspan_error(aspect_ratio: f64, model: Model) -> (f64, f64) {
         core_model: setup::core_model(c.solver.core_model),
         core_radius: c.solver.core_radius_chords * c.wing.root_chord_m,
         max_rows: usize::MAX,
-        fine_rows: usize::MAX,
+        merging: ullt::wake::lattice::Merging::NONE,
         probes: ChordProbes::new(4, ProbeSpacing::GaussJacobi),
         influence: ullt::solver::Influence::Kernels,
     };

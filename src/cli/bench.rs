@@ -422,6 +422,23 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
         ));
     }
     s.push('\n');
+    s.push_str("cost model (driver::cost) against the measurement, for the steps each run took:\n");
+    for c in &cases {
+        for (m, t) in [(Model::Usll, &c.usll), (Model::Ll, &c.ll)] {
+            if let Ok(e) = crate::driver::cost::estimate(&c.case, m) {
+                let predicted = e.seconds * c.steps as f64 / (e.steps.max(1) as f64);
+                s.push_str(&format!(
+                    "  {:<18} {:<5} predicted {:.3} s, measured {:.3} s cpu ({:.2} x)\n",
+                    c.name,
+                    m.key(),
+                    predicted,
+                    t.cpu_s.unwrap_or(t.wall_s),
+                    t.cpu_s.unwrap_or(t.wall_s) / predicted
+                ));
+            }
+        }
+    }
+    s.push('\n');
     s.push_str("issue 10 targets (measured, not asserted): converged bo105-hover <= 1 s per model natively:\n");
     for c in cases.iter().filter(|c| c.name == "bo105-hover") {
         s.push_str(&format!(

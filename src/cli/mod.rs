@@ -6,6 +6,7 @@
 //! directly, since that is what they print or time.
 
 pub mod bench;
+pub mod estimate;
 pub mod presets;
 pub mod run;
 pub mod section;
@@ -39,6 +40,7 @@ commands:
   preset NAME                    print one built-in case as JSON
   run CASE.json|NAME [--csv FILE]
                                  run a case, print the result JSON
+  estimate CASE.json|NAME        predicted work, memory and time of a run (JSON)
   bench [--quick] [--json | --json-out FILE]
                                  time Biot-Savart and the presets (measured, not asserted)
 ";
@@ -52,6 +54,7 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
         Some("presets") => Ok(presets::list()),
         Some("preset") => presets::show(&args[1..]),
         Some("run") => run::run(&args[1..]),
+        Some("estimate") => estimate::run(&args[1..]),
         Some("bench") => bench::run(&args[1..]),
         Some(other) => Err(CliError::usage(format!("unknown command '{other}' (try 'ullt --help')"))),
     }

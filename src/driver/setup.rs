@@ -12,6 +12,7 @@ use crate::section::chord::{ChordProbes, ProbeSpacing};
 use crate::section::mean_line::MeanLine;
 use crate::solver::{Influence, Numerics, SectionModel};
 use crate::wake::biot_savart::CoreModel;
+use crate::wake::lattice::Merging;
 use crate::wake::model::{FreeWake, MomentumInflow, PrescribedWake, WakeModel};
 use crate::wing::{Planform, Wing, WingInput};
 use glam::DVec3;
@@ -38,8 +39,8 @@ pub fn core_model(c: CaseCore) -> CoreModel {
 }
 
 /// The numerical settings of a run with time step `dt` (s), `max_rows` wake rows kept,
-/// `fine_rows` at full resolution, and the core radius in chords of `mean_chord` (m).
-pub fn numerics(solver: &SolverSettings, dt: f64, max_rows: usize, fine_rows: usize, mean_chord: f64) -> Numerics {
+/// far rows merged by `merging`, and the core radius in chords of `mean_chord` (m).
+pub fn numerics(solver: &SolverSettings, dt: f64, max_rows: usize, merging: Merging, mean_chord: f64) -> Numerics {
     let spacing = match solver.probe_spacing {
         ProbeSpacingSpec::GaussJacobi => ProbeSpacing::GaussJacobi,
         ProbeSpacingSpec::Uniform => ProbeSpacing::Uniform,
@@ -51,22 +52,26 @@ pub fn numerics(solver: &SolverSettings, dt: f64, max_rows: usize, fine_rows: us
         core_model: core_model(solver.core_model),
         core_radius: solver.core_radius_chords * mean_chord,
         max_rows: max_rows.max(1),
-        fine_rows,
+        merging,
         probes: ChordProbes::new(solver.chord_probes as usize, spacing),
         influence: Influence::Kernels,
     }
 }
 
 /// A rotor case's time stepping: steps per revolution, time step (s), steps to run, wake
-/// rows kept and rows at full resolution.
+/// rows kept and how far rows are merged.
 #[derive(Clone, Copy, Debug)]
 pub struct RotorStepping {
     pub steps_per_rev: usize,
     pub dt: f64,
     pub total_steps: usize,
     pub wake_rows: usize,
-    pub fine_rows: usize,
+    pub merging: Merging,
 }
+
+/// The most azimuth (deg) one merged far-wake filament spans (README: +0.3% thrust on
+/// `bo105-hover` against no merging at 20°, +1.1% at 40°, +0.1% at 10°).
+pub const MAX_MERGED_AZIMUTH_DEG: f64 = 20.0;
 
 /// The time stepping of a rotor case turning at `omega` (rad/s).
 pub fn rotor_stepping(case: &RotorCase, omega: f64) -> RotorStepping {
@@ -78,9 +83,9 @@ pub fn rotor_stepping(case: &RotorCase, omega: f64) -> RotorStepping {
         dt: 2.0 * PI / (omega * spr as f64),
         total_steps: (s.revolutions.unwrap_or(5.0) * spr as f64).round() as usize,
         wake_rows: (s.wake_revolutions.unwrap_or(4.0) * spr as f64).round() as usize,
-        fine_rows: match s.far_wake_coarsening {
-            Some(false) => usize::MAX,
-            _ => spr,
+        merging: match s.far_wake_coarsening {
+            Some(false) => Merging::NONE,
+            _ => Merging { fine: spr, max: (MAX_MERGED_AZIMUTH_DEG / step_deg).floor().max(1.0) as usize },
         },
     }
 }

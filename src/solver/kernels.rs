@@ -105,7 +105,7 @@ impl<S: LiftingSystem> Solver<S> {
         let mut last = vec![DVec3::ZERO; pose.te.len()];
         loop {
             let start = k.groups.last().map_or(0, |g| g.end);
-            let end = start + group_size(start, self.num.fine_rows);
+            let end = start + group_size(start, self.num.merging);
             if end > rows.min(self.num.max_rows) {
                 break;
             }
@@ -150,7 +150,7 @@ impl<S: LiftingSystem> Solver<S> {
         let np = n * self.probes.len();
         let rc = self.num.core_radius;
         let mut w = vec![0.0; np];
-        let coarse = self.wake.coarse_rows(self.num.fine_rows);
+        let coarse = self.wake.coarse_rows(self.num.merging);
         // Filaments of groups that are not full (only the oldest can be), summed directly.
         let mut direct_trailed = Segments::default();
         let mut direct_shed = Segments::default();
@@ -170,9 +170,12 @@ impl<S: LiftingSystem> Solver<S> {
         }
         if self.model.samples_shed_wake() && !coarse.is_empty() {
             add_product(&k.shed[0], &coarse[0].1, &mut w);
+            let mut d = vec![0.0; n];
             for (b, pair) in coarse.windows(2).enumerate() {
                 let ((range, g), (_, g_next)) = (&pair[0], &pair[1]);
-                let d: Vec<f64> = g_next.iter().zip(g).map(|(x, y)| x - y).collect();
+                for ((dj, x), y) in d.iter_mut().zip(g_next).zip(g) {
+                    *dj = x - y;
+                }
                 if k.groups.get(b) == Some(range) {
                     add_product(&k.shed[b + 1], &d, &mut w);
                 } else {

@@ -75,6 +75,7 @@ pub use step::Solver;
 
 use crate::section::chord::ChordProbes;
 use crate::wake::biot_savart::CoreModel;
+use crate::wake::lattice::Merging;
 use glam::{DMat3, DVec3};
 
 /// Beyond this distance (in chords) a filament's velocity along a chord is taken linear
@@ -183,9 +184,9 @@ pub struct Numerics {
     pub core_radius: f64,
     /// Wake rows kept.
     pub max_rows: usize,
-    /// Rows at full resolution for the induced velocity on the blades; older rows are
-    /// merged in growing groups (`usize::MAX`: never; see `wake::lattice`).
-    pub fine_rows: usize,
+    /// How far-wake rows are merged for the induced velocity on the blades
+    /// (`Merging::NONE`: never; see `wake::lattice`).
+    pub merging: Merging,
     /// Chord probes (USLL).
     pub probes: ChordProbes,
     /// Kernels or direct sums for the known wake's influence.

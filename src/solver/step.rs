@@ -10,7 +10,7 @@ use super::{
 use crate::section::chord::ChordProbes;
 use crate::section::time_domain::{SectionFits, SectionState};
 use crate::wake::biot_savart::{self, CoreModel, Segments};
-use crate::wake::lattice::{trailed_strength, WakeLattice};
+use crate::wake::lattice::{trailed_strength, Merging, WakeLattice};
 use crate::wake::model::{InducedField, Release, RigidWake, WakeModel};
 use glam::{DMat3, DVec3};
 
@@ -238,10 +238,10 @@ impl<S: LiftingSystem> Solver<S> {
         let n = self.system.sections().len();
         let rc = self.num.core_radius;
         let mut trailed = Segments::with_capacity(self.wake.segment_count() + n);
-        self.wake.trailed(&pose.te, rc, self.num.fine_rows, &mut trailed);
+        self.wake.trailed(&pose.te, rc, self.num.merging, &mut trailed);
         let mut shed = Segments::with_capacity(self.wake.segment_count() + n);
         if self.model.samples_shed_wake() {
-            self.wake.shed(&pose.te, rc, self.num.fine_rows, &mut shed);
+            self.wake.shed(&pose.te, rc, self.num.merging, &mut shed);
         }
         let mut w = vec![0.0; n * self.probes.len()];
         self.sample_known(pose, pts, line, &trailed, &shed, &mut w);
@@ -601,8 +601,8 @@ fn segments_of(pose: &BladePose, gamma: &[f64], wake: &WakeLattice, rc: f64) -> 
         let (a, b) = BladeRing::trailing_edge(pose, j);
         s.push(a, b, g, rc);
     }
-    wake.trailed(&pose.te, rc, usize::MAX, &mut s);
-    wake.shed(&pose.te, rc, usize::MAX, &mut s);
+    wake.trailed(&pose.te, rc, Merging::NONE, &mut s);
+    wake.shed(&pose.te, rc, Merging::NONE, &mut s);
     s
 }
 

@@ -26,9 +26,23 @@ use glam::DVec3;
 use std::collections::VecDeque;
 use std::ops::Range;
 
-/// The most rows merged into one far-wake filament (16 rows: 40° of a 2.5° rotor run, a
-/// polygon whose induced velocity differs from the circle's by under 2%).
-pub const MAX_MERGE: usize = 16;
+/// How far-wake rows are merged for the induced velocity on the blades: the first `fine`
+/// rows stay single; beyond, groups double in size every further `fine` rows of age, up to
+/// `max` rows. For a rotor `fine` is one revolution and `max` spans at most
+/// 20° of azimuth (the driver's choice: see the README's study of the merged polygon's
+/// error, +0.3% thrust on `bo105-hover` at 20°, +1.1% at 40°).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Merging {
+    /// Rows kept single.
+    pub fine: usize,
+    /// The most rows in one group.
+    pub max: usize,
+}
+
+impl Merging {
+    /// No merging: every row single.
+    pub const NONE: Merging = Merging { fine: usize::MAX, max: 1 };
+}
 
 /// One row of wake nodes (one per span node).
 #[derive(Clone, Debug, PartialEq)]
@@ -52,18 +66,16 @@ pub fn trailed_strength(gamma: &[f64], k: usize) -> f64 {
     left - right
 }
 
-/// How `rows` wake rows (newest first) are grouped for the induced velocity on the blades.
-/// The first `fine` rows (one revolution, for a rotor) stay single; beyond, rows are merged
-/// in groups whose size doubles with every further `fine` rows of age, up to
-/// [`MAX_MERGE`]: the far wake, whose velocity at the blades varies slowly, is represented
+/// How `rows` wake rows (newest first) are grouped for the induced velocity on the blades
+/// ([`Merging`]): the far wake, whose velocity at the blades varies slowly, is represented
 /// by longer filaments at a cost that grows only slowly with its length. A group's size
 /// depends only on the age of its first row, so the groups of a shorter wake are those of
 /// a longer one, the last possibly cut short.
-pub fn groups(rows: usize, fine: usize) -> Vec<Range<usize>> {
+pub fn groups(rows: usize, merging: Merging) -> Vec<Range<usize>> {
     let mut out = Vec::new();
     let mut i = 0;
     while i < rows {
-        let end = (i + group_size(i, fine)).min(rows);
+        let end = (i + group_size(i, merging)).min(rows);
         out.push(i..end);
         i = end;
     }
@@ -71,11 +83,12 @@ pub fn groups(rows: usize, fine: usize) -> Vec<Range<usize>> {
 }
 
 /// The size of the group whose first row is row `i` (see [`groups`]).
-pub fn group_size(i: usize, fine: usize) -> usize {
+pub fn group_size(i: usize, merging: Merging) -> usize {
+    let Merging { fine, max } = merging;
     if fine == 0 || i < fine {
         1
     } else {
-        (1usize << (i / fine).min(10)).min(MAX_MERGE)
+        (1usize << (i / fine).min(10)).min(max.max(1))
     }
 }
 
@@ -110,8 +123,8 @@ impl WakeLattice {
     /// `(rows of the group, ring strength)`: a group carries the mean of its rings'
     /// strengths over the merged panel (the same trailed circulation per unit length of
     /// wake; the group's shed circulation lands on its last row).
-    pub fn coarse_rows(&self, fine: usize) -> Vec<(Range<usize>, Vec<f64>)> {
-        groups(self.rows.len(), fine)
+    pub fn coarse_rows(&self, merging: Merging) -> Vec<(Range<usize>, Vec<f64>)> {
+        groups(self.rows.len(), merging)
             .into_iter()
             .map(|r| {
                 let n = r.len() as f64;
@@ -127,10 +140,10 @@ impl WakeLattice {
     }
 
     /// Appends the wake's trailed filaments, given the current trailing edge `te` (`W_0`);
-    /// rows beyond the first `fine` are merged (see `coarse_rows`).
-    pub fn trailed(&self, te: &[DVec3], rc: f64, fine: usize, out: &mut Segments) {
+    /// far rows are merged (see [`groups`]).
+    pub fn trailed(&self, te: &[DVec3], rc: f64, merging: Merging, out: &mut Segments) {
         let mut ahead: &[DVec3] = te;
-        for (group, gamma) in self.coarse_rows(fine) {
+        for (group, gamma) in self.coarse_rows(merging) {
             let row = &self.rows[group.end - 1];
             for (k, (&a, &b)) in ahead.iter().zip(&row.pos).enumerate() {
                 let g = trailed_strength(&gamma, k);
@@ -144,9 +157,9 @@ impl WakeLattice {
 
     /// Appends the wake's shed filaments whose strength is known at this step: the part
     /// `+G_1` on the trailing edge `W_0`, and `G_{i+1} − G_i` on the later rows (merged
-    /// beyond the first `fine` rows like [`Self::trailed`]).
-    pub fn shed(&self, te: &[DVec3], rc: f64, fine: usize, out: &mut Segments) {
-        let rows = self.coarse_rows(fine);
+    /// like [`Self::trailed`]).
+    pub fn shed(&self, te: &[DVec3], rc: f64, merging: Merging, out: &mut Segments) {
+        let rows = self.coarse_rows(merging);
         if rows.is_empty() {
             return;
         }

@@ -132,8 +132,17 @@ impl RigidWake {
     /// released `i` steps before the trailing edge `te` was posed, seen one step later
     /// (as the solver sees it), is `(turn_steps, age_steps) = (i, i + 1)`.
     pub fn lay_row(&self, te: &[DVec3], turn_steps: usize, age_steps: usize, dt: f64, out: &mut [DVec3]) {
+        self.lay_row_turned(te, self.turn(turn_steps, dt), age_steps, dt, out);
+    }
+
+    /// `(sin, cos)` of the turn back by `turn_steps` steps.
+    pub fn turn(&self, turn_steps: usize, dt: f64) -> (f64, f64) {
         let angle = -self.spin * (turn_steps as f64 * dt);
-        let (s, c) = (libm::sin(angle), libm::cos(angle));
+        (libm::sin(angle), libm::cos(angle))
+    }
+
+    /// [`Self::lay_row`] with the turn `(s, c)` = [`Self::turn`] given.
+    pub fn lay_row_turned(&self, te: &[DVec3], (s, c): (f64, f64), age_steps: usize, dt: f64, out: &mut [DVec3]) {
         let shift = self.velocity * (age_steps as f64 * dt);
         for (o, p) in out.iter_mut().zip(te) {
             *o = DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z) + shift;
@@ -156,18 +165,21 @@ pub struct PrescribedWake {
     /// Where the descent `v` comes from: a rotor's momentum inflow, or none (`v = 0`).
     pub momentum: Option<MomentumInflow>,
     epoch: u64,
+    /// `(sin, cos)` of the turn back by `i` steps, for the row of index `i` (the same
+    /// every step: laying the wake costs no transcendental after the first).
+    turns: Vec<(f64, f64)>,
 }
 
 impl PrescribedWake {
     /// A rotor's helical wake, turning at `spin`: descends at the momentum inflow of its
     /// own thrust.
     pub fn helix(freestream: DVec3, axis: DVec3, spin: f64, momentum: MomentumInflow) -> Self {
-        Self { freestream, axis, spin, momentum: Some(momentum), epoch: 0 }
+        Self { freestream, axis, spin, momentum: Some(momentum), epoch: 0, turns: Vec::new() }
     }
 
     /// A wake that the freestream carries away (fixed wings).
     pub fn carried(freestream: DVec3) -> Self {
-        Self { freestream, axis: DVec3::Z, spin: 0.0, momentum: None, epoch: 0 }
+        Self { freestream, axis: DVec3::Z, spin: 0.0, momentum: None, epoch: 0, turns: Vec::new() }
     }
 
     /// The velocity (m/s) of every node.
@@ -186,8 +198,11 @@ impl WakeModel for PrescribedWake {
     fn advance(&mut self, lattice: &mut WakeLattice, release: &Release, _field: &dyn InducedField) {
         lattice.release(release.te, release.gamma, release.max_rows);
         let rigid = self.rigid().expect("a prescribed wake is rigid");
+        while self.turns.len() < lattice.rows.len() {
+            self.turns.push(rigid.turn(self.turns.len(), release.dt));
+        }
         for (i, row) in lattice.rows.iter_mut().enumerate() {
-            rigid.lay_row(release.te, i, i + 1, release.dt, &mut row.pos);
+            rigid.lay_row_turned(release.te, self.turns[i], i + 1, release.dt, &mut row.pos);
         }
     }
 

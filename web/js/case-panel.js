@@ -48,7 +48,7 @@ export class CasePanel {
     state.caseValid = problems === 0 && !!state.engine;
     summary.classList.toggle("ok", state.caseValid);
     summary.textContent = state.caseValid
-      ? "The case is valid."
+      ? `The case is valid. ${costText(state.engine, caseObj)}`
       : [`${problems} value${problems === 1 ? "" : "s"} to fix before running (marked above).`, ...orphanText].join("\n");
     $("#run-btn").disabled = !state.caseValid;
     return state.caseValid ? caseObj : null;
@@ -105,5 +105,19 @@ export class CasePanel {
   loadForeign(caseObj) {
     $("#preset-select").value = "";
     return this.load(caseObj);
+  }
+}
+
+/** The engine's cost estimate of a valid case, one line (empty where the engine has none). */
+export function costText(engine, caseObj) {
+  if (!engine?.estimate_json) return "";
+  try {
+    const e = JSON.parse(engine.estimate_json(JSON.stringify(caseObj)));
+    const mb = e.run.memory_bytes / 1e6;
+    const s = e.run.seconds;
+    const time = s < 60 ? `${s.toPrecision(2)} s` : s < 3600 ? `${(s / 60).toPrecision(2)} min` : `${(s / 3600).toPrecision(2)} h`;
+    return `Estimated cost: at most ${time} natively (the page runs about 1.2× slower; a converged run stops earlier), ${mb.toPrecision(2)} MB.`;
+  } catch {
+    return "";
   }
 }

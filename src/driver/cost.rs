@@ -1,0 +1,140 @@
+//! The cost model: what a case will cost before anything runs, from its sizes alone.
+//!
+//! It counts the work of each model's run in the units the engine spends it in:
+//!
+//! * **kernel evaluations** (one regularized Biot-Savart segment at one point): building
+//!   the rigid wake's influence kernels, once per epoch (a rotor re-lays its wake once per
+//!   revolution), and the direct sums where the wake is free;
+//! * **multiply-adds** of the kernel convolution, every step;
+//!
+//! and turns them into seconds with the rates of [`THIS_MACHINE`], measured by `ullt bench`
+//! (its "cost model" lines print the prediction beside the measurement). A converged run
+//! may stop early: the estimate is for the most steps the case allows (`revolutions`).
+//! Memory counts the kernels, the lattice and the histories.
+//!
+//! The counts follow the code: [`crate::wake::lattice::groups`] for the row groups,
+//! `solver/kernels.rs` for what one kernel build samples, `solver/step.rs` for the direct
+//! sums. They are estimates of the order of the work (near/far filaments along a chord
+//! are counted as near, so builds are over-counted by up to 2× for distant groups).
+
+use super::setup;
+use crate::case::{Case, Model, WakeKind};
+use crate::wake::lattice::{groups, Merging};
+use serde::Serialize;
+
+/// Rates of one core of a machine.
+#[derive(Clone, Copy, Debug)]
+pub struct MachineRates {
+    /// Kernel evaluations per second (`ullt bench`: Biot-Savart interactions/s).
+    pub evaluations_per_s: f64,
+    /// Multiply-adds per second of the kernel convolution.
+    pub multiply_adds_per_s: f64,
+}
+
+/// This project's 2-core machine, natively (one core per model), from `ullt bench` on
+/// 2026-12-14: 1.1e8 interactions/s; the convolution rate fitted to the measured
+/// `bo105-hover` run (see the README's speed table). The page runs about 1.1–1.2× slower.
+pub const THIS_MACHINE: MachineRates = MachineRates { evaluations_per_s: 1.1e8, multiply_adds_per_s: 2.0e9 };
+
+/// The predicted cost of one model's run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct CostEstimate {
+    /// Steps at most.
+    pub steps: u64,
+    /// Influence-kernel builds (0 for a free wake).
+    pub kernel_builds: u64,
+    /// Kernel evaluations in all builds.
+    pub build_evaluations: f64,
+    /// Multiply-adds of the kernel convolution, all steps.
+    pub multiply_adds: f64,
+    /// Kernel evaluations of direct sums (free wake), all steps.
+    pub direct_evaluations: f64,
+    /// Peak memory of the run (bytes), kernels, lattice and histories.
+    pub memory_bytes: f64,
+    /// Predicted time on one core of [`THIS_MACHINE`] (s).
+    pub seconds: f64,
+}
+
+/// The prediction for every model of `case` as JSON (what `ullt estimate` prints and the
+/// page shows): per model the [`CostEstimate`], and the run as `ullt run` runs it (the
+/// models in parallel, one thread each): the longest model's time, the summed memory.
+pub fn estimate_json(case: &Case) -> Result<serde_json::Value, String> {
+    let mut models = std::collections::BTreeMap::new();
+    let (mut seconds, mut memory): (f64, f64) = (0.0, 0.0);
+    for &m in &case.solver().models {
+        let e = estimate(case, m)?;
+        seconds = seconds.max(e.seconds);
+        memory += e.memory_bytes;
+        models.insert(m.key(), e);
+    }
+    Ok(serde_json::json!({
+        "case": case.name(),
+        "models": models,
+        "run": { "seconds": seconds, "memory_bytes": memory, "threads": models.len() },
+        "rates": {
+            "evaluations_per_s": THIS_MACHINE.evaluations_per_s,
+            "multiply_adds_per_s": THIS_MACHINE.multiply_adds_per_s,
+        },
+        "note": "at most: a run with convergence_tolerance may stop earlier",
+    }))
+}
+
+/// The cost of running `model` on `case` (validated), at most.
+pub fn estimate(case: &Case, model: Model) -> Result<CostEstimate, String> {
+    let s = case.solver();
+    let n = s.sections as f64;
+    let nc = match model {
+        Model::Usll => s.chord_probes as f64,
+        Model::Ll => 1.0,
+    };
+    let shed = model == Model::Ll;
+    let (blades, steps, rows, merging, revolutions) = match case {
+        Case::Rotor(c) => {
+            let omega = c.operation.rpm * 2.0 * std::f64::consts::PI / 60.0;
+            let st = setup::rotor_stepping(c, omega);
+            let revs = (st.total_steps as f64 / st.steps_per_rev as f64).ceil();
+            (c.rotor.blades as f64, st.total_steps, st.wake_rows.max(1), st.merging, revs)
+        }
+        Case::Wing(c) => {
+            let total = c.solver.steps.unwrap_or(0) as usize;
+            let rows = c.solver.wake_rows.map_or(total, |r| r as usize).max(1);
+            (1.0, total, rows, Merging::NONE, 0.0)
+        }
+    };
+    let g = groups(rows, merging).len() as f64;
+    let np = n * nc;
+    let steps_f = steps as f64;
+    // Filaments of the lattice as the blade sees it (groups merged), and as a free wake
+    // moves it (every row).
+    let trailed = g * (n + 1.0);
+    let shed_filaments = if shed { g * n } else { 0.0 };
+    // Sampling one trailed filament: the own blade on the line, the other blades along
+    // the chord; one shed filament: every blade at every probe.
+    let per_trailed = n * (1.0 + (blades - 1.0) * nc);
+    let per_shed = np * blades;
+    let new_row = n * n * (2.0 + blades * 3.0) * nc;
+    let mut est = CostEstimate { steps: steps as u64, ..CostEstimate::default() };
+    let lattice_bytes = rows as f64 * (n + 1.0) * 24.0 * 2.0 + rows as f64 * n * 8.0;
+    match s.wake {
+        WakeKind::Prescribed => {
+            est.kernel_builds = if revolutions > 0.0 { revolutions as u64 + 1 } else { 1 };
+            let per_build = trailed * per_trailed + (shed_filaments + n) * per_shed + new_row;
+            est.build_evaluations = est.kernel_builds as f64 * per_build;
+            let columns = if shed { 2.0 * g + 1.0 } else { g };
+            est.multiply_adds = steps_f * columns * np * n;
+            est.memory_bytes = columns * np * n * 8.0 + lattice_bytes;
+        }
+        WakeKind::Free => {
+            let sample = trailed * per_trailed + shed_filaments * per_shed + new_row;
+            let all = rows as f64 * (2.0 * n + 1.0) + 3.0 * n;
+            let convect = rows as f64 * (n + 1.0) * all * blades;
+            est.direct_evaluations = steps_f * (sample + convect);
+            est.memory_bytes = all * 80.0 + lattice_bytes;
+        }
+    }
+    est.memory_bytes += steps_f * 3.0 * 8.0;
+    let r = THIS_MACHINE;
+    est.seconds = (est.build_evaluations + est.direct_evaluations) / r.evaluations_per_s
+        + est.multiply_adds / r.multiply_adds_per_s;
+    Ok(est)
+}

@@ -1,0 +1,50 @@
+//! The cost model (`driver::cost`) counts what the engine does: the convolution's
+//! multiply-adds are steps × row groups × (sections × probes) × sections (USLL, the kernel
+//! path), a rotor rebuilds its kernels once per revolution plus once at the start, LL adds
+//! its shed kernels, a free wake is priced by its direct sums, and the page and the CLI get
+//! the same numbers (one JSON builder).
+
+mod common;
+use common::*;
+use ullt::case::{Case, Model, WakeKind};
+use ullt::driver::cost::{estimate, estimate_json};
+
+#[test]
+fn counts_follow_the_code() {
+    let c = rotor_preset("bo105-hover");
+    // 2.5°: 144 steps/rev, 30 revolutions at most; 20 wake revolutions = 2880 rows in
+    // groups of 1 (144 rows), 2 (72 groups), 4 (36), then 8 (at most 20° = 8 rows):
+    // (2880 − 432)/8 = 306 groups; 558 in all.
+    let e = estimate(&Case::Rotor(c.clone()), Model::Usll).unwrap();
+    assert_eq!(e.steps, 4320);
+    assert_eq!(e.kernel_builds, 31);
+    let groups = 144.0 + 72.0 + 36.0 + 306.0;
+    assert_eq!(e.multiply_adds, 4320.0 * groups * (30.0 * 4.0) * 30.0);
+    assert_eq!(e.direct_evaluations, 0.0);
+    // LL: one probe, trailed and shed kernels.
+    let l = estimate(&Case::Rotor(c.clone()), Model::Ll).unwrap();
+    assert_eq!(l.multiply_adds, 4320.0 * (2.0 * groups + 1.0) * 30.0 * 30.0);
+    // Twice the revolutions, twice the convolution.
+    let mut c2 = c.clone();
+    c2.solver.revolutions = Some(60.0);
+    let e2 = estimate(&Case::Rotor(c2), Model::Usll).unwrap();
+    assert_eq!(e2.multiply_adds, 2.0 * e.multiply_adds);
+    // A free wake is priced by direct sums, and costs far more.
+    let mut f = c.clone();
+    f.solver.wake = WakeKind::Free;
+    let ef = estimate(&Case::Rotor(f), Model::Usll).unwrap();
+    assert!(ef.kernel_builds == 0 && ef.multiply_adds == 0.0 && ef.direct_evaluations > 0.0);
+    assert!(ef.seconds > 1000.0 * e.seconds, "free {} s vs prescribed {} s", ef.seconds, e.seconds);
+}
+
+#[test]
+fn every_preset_has_an_estimate() {
+    for p in ullt::case::presets::presets() {
+        let v = estimate_json(&p.case).unwrap();
+        let s = v["run"]["seconds"].as_f64().unwrap();
+        let m = v["run"]["memory_bytes"].as_f64().unwrap();
+        println!("{}: at most {s:.2} s, {:.1} MB", p.name, m / 1e6);
+        assert!(s > 0.0 && s.is_finite() && m > 0.0);
+        assert_eq!(v["models"].as_object().unwrap().len(), p.case.solver().models.len());
+    }
+}
