@@ -126,7 +126,8 @@ impl Simulation {
         serde_json::to_string(&self.0.result()).expect("result serializes")
     }
 
-    /// Wake and bound filaments, all blades: `[ax, ay, az, bx, by, bz]*` (m).
+    /// Wake and bound filaments, all blades, the far wake merged as the blades see it:
+    /// `[ax, ay, az, bx, by, bz]*` (m).
     pub fn wake_segments(&self) -> Vec<f32> {
         self.0.wake_segments().0
     }

@@ -6,6 +6,7 @@
 //!   the rigid wake's influence kernels, once per epoch (a rotor re-lays its wake once per
 //!   revolution), and the direct sums where the wake is free;
 //! * **multiply-adds** of the kernel convolution, every step;
+//! * **lattice nodes** kept up every step (laid again, averaged into the far-wake groups);
 //!
 //! and turns them into seconds with the rates of [`THIS_MACHINE`], measured by `ullt bench`
 //! (its "cost model" lines print the prediction beside the measurement). A converged run
@@ -29,12 +30,16 @@ pub struct MachineRates {
     pub evaluations_per_s: f64,
     /// Multiply-adds per second of the kernel convolution.
     pub multiply_adds_per_s: f64,
+    /// Lattice nodes per second kept up every step (laid again, their strengths averaged
+    /// into the far-wake groups).
+    pub lattice_nodes_per_s: f64,
 }
 
 /// This project's 2-core machine, natively (one core per model), from `ullt bench` on
-/// 2026-12-14: 1.1e8 interactions/s; the convolution rate fitted to the measured
-/// `bo105-hover` run (see the README's speed table). The page runs about 1.1–1.2× slower.
-pub const THIS_MACHINE: MachineRates = MachineRates { evaluations_per_s: 1.1e8, multiply_adds_per_s: 2.0e9 };
+/// 2026-12-14: 1.1e8 interactions/s; the convolution and lattice rates fitted to the
+/// measured `bo105-hover` runs (the README's speed table). The page runs 1.5–2× slower.
+pub const THIS_MACHINE: MachineRates =
+    MachineRates { evaluations_per_s: 1.1e8, multiply_adds_per_s: 2.0e9, lattice_nodes_per_s: 1.0e8 };
 
 /// The predicted cost of one model's run.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
@@ -49,6 +54,8 @@ pub struct CostEstimate {
     pub multiply_adds: f64,
     /// Kernel evaluations of direct sums (free wake), all steps.
     pub direct_evaluations: f64,
+    /// Lattice nodes kept up, all steps.
+    pub lattice_nodes: f64,
     /// Peak memory of the run (bytes), kernels, lattice and histories.
     pub memory_bytes: f64,
     /// Predicted time on one core of [`THIS_MACHINE`] (s).
@@ -74,6 +81,7 @@ pub fn estimate_json(case: &Case) -> Result<serde_json::Value, String> {
         "rates": {
             "evaluations_per_s": THIS_MACHINE.evaluations_per_s,
             "multiply_adds_per_s": THIS_MACHINE.multiply_adds_per_s,
+            "lattice_nodes_per_s": THIS_MACHINE.lattice_nodes_per_s,
         },
         "note": "at most: a run with convergence_tolerance may stop earlier",
     }))
@@ -133,8 +141,10 @@ pub fn estimate(case: &Case, model: Model) -> Result<CostEstimate, String> {
         }
     }
     est.memory_bytes += steps_f * 3.0 * 8.0;
+    est.lattice_nodes = steps_f * rows as f64 * (n + 1.0);
     let r = THIS_MACHINE;
     est.seconds = (est.build_evaluations + est.direct_evaluations) / r.evaluations_per_s
-        + est.multiply_adds / r.multiply_adds_per_s;
+        + est.multiply_adds / r.multiply_adds_per_s
+        + est.lattice_nodes / r.lattice_nodes_per_s;
     Ok(est)
 }

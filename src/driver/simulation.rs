@@ -220,11 +220,12 @@ impl Simulation {
         self.advance(usize::MAX).map(|_| ())
     }
 
-    /// Wake filaments now, all blades: `(endpoints [ax,ay,az,bx,by,bz]*, Γ per filament)`.
+    /// Wake filaments now, all blades, the far wake merged as the blades see it (see
+    /// `Solver::merged_segments`): `(endpoints [ax,ay,az,bx,by,bz]*, Γ per filament)`.
     pub fn wake_segments(&self) -> (Vec<f32>, Vec<f32>) {
         let (segs, images) = match &self.inner {
-            Inner::Rotor(s) => (s.all_segments(), s.system_images()),
-            Inner::Wing(s) => (s.all_segments(), s.system_images()),
+            Inner::Rotor(s) => (s.merged_segments(), s.system_images()),
+            Inner::Wing(s) => (s.merged_segments(), s.system_images()),
         };
         let mut xyz = Vec::with_capacity(segs.len() * 6 * images.len());
         let mut g = Vec::with_capacity(segs.len() * images.len());

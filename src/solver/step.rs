@@ -577,13 +577,21 @@ impl<S: LiftingSystem> Solver<S> {
     /// Every filament with its current strength (blade 0): bound, blade-ring sides and
     /// trailing edge, and the whole wake.
     pub fn all_segments(&self) -> Segments {
-        segments_of(&self.pose, &self.gamma, &self.wake, self.num.core_radius)
+        segments_of(&self.pose, &self.gamma, &self.wake, self.num.core_radius, Merging::NONE)
+    }
+
+    /// [`Self::all_segments`] with the far wake merged as the blades see it (chords of at
+    /// most the run's merged span): what the wake view and the exports draw, several
+    /// times fewer filaments on a long wake.
+    pub fn merged_segments(&self) -> Segments {
+        segments_of(&self.pose, &self.gamma, &self.wake, self.num.core_radius, self.num.merging)
     }
 }
 
 /// Every filament of blade 0 in `pose` with bound circulation `gamma` and wake `wake`:
-/// bound vortices, the ring's chordwise filaments and trailing edge, the whole wake.
-fn segments_of(pose: &BladePose, gamma: &[f64], wake: &WakeLattice, rc: f64) -> Segments {
+/// bound vortices, the ring's chordwise filaments and trailing edge, the wake (far rows
+/// merged by `merging`).
+fn segments_of(pose: &BladePose, gamma: &[f64], wake: &WakeLattice, rc: f64, merging: Merging) -> Segments {
     let n = gamma.len();
     let mut s = Segments::with_capacity(2 * wake.segment_count() + 4 * n);
     for (j, &g) in gamma.iter().enumerate() {
@@ -601,8 +609,8 @@ fn segments_of(pose: &BladePose, gamma: &[f64], wake: &WakeLattice, rc: f64) -> 
         let (a, b) = BladeRing::trailing_edge(pose, j);
         s.push(a, b, g, rc);
     }
-    wake.trailed(&pose.te, rc, Merging::NONE, &mut s);
-    wake.shed(&pose.te, rc, Merging::NONE, &mut s);
+    wake.trailed(&pose.te, rc, merging, &mut s);
+    wake.shed(&pose.te, rc, merging, &mut s);
     s
 }
 
@@ -628,7 +636,7 @@ struct SystemField<'a> {
 
 impl InducedField for SystemField<'_> {
     fn sampler<'a>(&'a self, wake: &'a WakeLattice) -> Box<dyn Fn(DVec3) -> DVec3 + 'a> {
-        let segs = segments_of(self.pose, self.gamma, wake, self.core_radius);
+        let segs = segments_of(self.pose, self.gamma, wake, self.core_radius, Merging::NONE);
         Box::new(move |p| induced_on_images(self.images, p, &segs, self.core_model))
     }
 }

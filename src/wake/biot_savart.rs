@@ -252,6 +252,17 @@ pub fn induced_velocity_many(points: &[DVec3], segs: &Segments, model: CoreModel
     }
 }
 
+/// Segment `i` of `segs` as the chord kernels use it: start, `b − a`, its constants, and
+/// whether it is far from the mid-chord point `mid` (both ends beyond `√far2`, and shorter).
+#[inline(always)]
+fn chord_segment(segs: &Segments, i: usize, mid: DVec3, far2: f64) -> (DVec3, DVec3, SegmentTerms, bool) {
+    let a = DVec3::new(segs.ax[i], segs.ay[i], segs.az[i]);
+    let b = DVec3::new(segs.bx[i], segs.by[i], segs.bz[i]);
+    let t = segs.terms[i];
+    let is_far = (a - mid).length_squared() > far2 && (b - mid).length_squared() > far2 && t.inv_l2 * far2 > 1.0;
+    (a, b - a, t, is_far)
+}
+
 /// [`induced_on_chord`] segment by segment: `out[s · xi.len() + k]` is set to the velocity
 /// that segment `s` alone induces at probe `k` (far segments: linear between `ξ = ±1/2`,
 /// as there). Summed over `s` it is `induced_on_chord`'s result up to rounding; the
@@ -271,11 +282,7 @@ pub fn induced_on_chord_each(
     let p_lo = mid - half_chord * 0.5;
     let p_hi = mid + half_chord * 0.5;
     for (i, o) in out.chunks_exact_mut(nc).enumerate() {
-        let a = DVec3::new(segs.ax[i], segs.ay[i], segs.az[i]);
-        let b = DVec3::new(segs.bx[i], segs.by[i], segs.bz[i]);
-        let r0 = b - a;
-        let t = segs.terms[i];
-        let is_far = (a - mid).length_squared() > far2 && (b - mid).length_squared() > far2 && t.inv_l2 * far2 > 1.0;
+        let (a, r0, t, is_far) = chord_segment(segs, i, mid, far2);
         if is_far {
             let u_lo = kernel(p_lo, a, r0, t, model);
             let u_hi = kernel(p_hi, a, r0, t, model);
@@ -311,11 +318,7 @@ pub fn induced_on_chord(
     let mut u_lo = DVec3::ZERO;
     let mut u_hi = DVec3::ZERO;
     for i in 0..segs.terms.len() {
-        let a = DVec3::new(segs.ax[i], segs.ay[i], segs.az[i]);
-        let b = DVec3::new(segs.bx[i], segs.by[i], segs.bz[i]);
-        let r0 = b - a;
-        let t = segs.terms[i];
-        let is_far = (a - mid).length_squared() > far2 && (b - mid).length_squared() > far2 && t.inv_l2 * far2 > 1.0;
+        let (a, r0, t, is_far) = chord_segment(segs, i, mid, far2);
         if is_far {
             u_lo += kernel(p_lo, a, r0, t, model);
             u_hi += kernel(p_hi, a, r0, t, model);
