@@ -266,7 +266,7 @@ impl<S: LiftingSystem> Solver<S> {
         let nc = self.probes.len();
         let images = self.system.images();
         let cm = self.num.core_model;
-        let far = FAR_FIELD_CHORDS * 2.0 * sec.semichord.iter().fold(0.0f64, |a, &b| a.max(b));
+        let far = self.far_field(nc);
         let mut on_chord = vec![DVec3::ZERO; nc];
         for j in 0..n {
             let v = sec.speed[j];
@@ -302,6 +302,16 @@ impl<S: LiftingSystem> Solver<S> {
         }
     }
 
+    /// The distance (m) beyond which a filament's velocity along a chord is taken linear
+    /// ([`FAR_FIELD_CHORDS`] of the largest chord); with one or two probes the linear
+    /// path saves nothing (it evaluates two points), so every filament is near.
+    fn far_field(&self, probes: usize) -> f64 {
+        if probes <= 2 {
+            return f64::INFINITY;
+        }
+        FAR_FIELD_CHORDS * 2.0 * self.system.sections().semichord.iter().fold(0.0f64, |a, &b| a.max(b))
+    }
+
     /// [`Self::sample_known`] filament by filament: column `s` of the result (`n N_C`
     /// values, `[s · n N_C + j · N_C + k]`) is what segment `s` of `segs` alone adds at
     /// probe `(j, k)`, sampled as a trailed filament (`shed = false`) or a shed one. The
@@ -320,7 +330,7 @@ impl<S: LiftingSystem> Solver<S> {
         let np = n * nc;
         let images = self.system.images();
         let cm = self.num.core_model;
-        let far = FAR_FIELD_CHORDS * 2.0 * sec.semichord.iter().fold(0.0f64, |a, &b| a.max(b));
+        let far = self.far_field(nc);
         let mut out = vec![0.0; segs.len() * np];
         let mut buf = vec![DVec3::ZERO; segs.len() * nc];
         for j in 0..n {

@@ -253,14 +253,18 @@ pub fn induced_velocity_many(points: &[DVec3], segs: &Segments, model: CoreModel
 }
 
 /// Segment `i` of `segs` as the chord kernels use it: start, `b − a`, its constants, and
-/// whether it is far from the mid-chord point `mid` (both ends beyond `√far2`, and shorter).
+/// whether it is far from the mid-chord point `mid`: every point of it beyond `√far2`
+/// (the distance to its nearest point, so a long merged far-wake filament deep below the
+/// blade counts as far).
 #[inline(always)]
 fn chord_segment(segs: &Segments, i: usize, mid: DVec3, far2: f64) -> (DVec3, DVec3, SegmentTerms, bool) {
     let a = DVec3::new(segs.ax[i], segs.ay[i], segs.az[i]);
     let b = DVec3::new(segs.bx[i], segs.by[i], segs.bz[i]);
     let t = segs.terms[i];
-    let is_far = (a - mid).length_squared() > far2 && (b - mid).length_squared() > far2 && t.inv_l2 * far2 > 1.0;
-    (a, b - a, t, is_far)
+    let r0 = b - a;
+    let s = ((mid - a).dot(r0) * t.inv_l2).clamp(0.0, 1.0);
+    let is_far = (mid - (a + r0 * s)).length_squared() > far2;
+    (a, r0, t, is_far)
 }
 
 /// [`induced_on_chord`] segment by segment: `out[s · xi.len() + k]` is set to the velocity
@@ -299,7 +303,7 @@ pub fn induced_on_chord_each(
 
 /// Velocities induced by `segs` at chord probes `probes[k] = mid + xi[k] · half_chord`
 /// (`half_chord` = b t̂), adding into `out[k]`. Segments farther than `far` (m) from the
-/// mid-chord point (both ends, and shorter than `far`) vary slowly along the chord: they
+/// mid-chord point (their nearest point) vary slowly along the chord: they
 /// are evaluated at `ξ = ±1/2` only and interpolated linearly, which errs by
 /// `O((b/d)²)` of their contribution (< 1% at `d = 3c`); nearer ones are evaluated at every
 /// probe. Sums run in segment order, so the result is deterministic.
