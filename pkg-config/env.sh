@@ -55,6 +55,10 @@ detect_wasm_toolchain() {
 }
 
 # Runs cargo for the wasm32 target: `wasm_cargo build --release --target ... --lib`.
+# Every wasm32 build has the 128-bit SIMD proposal on (`+simd128`: Node ≥ 16, Chromium ≥ 91):
+# LLVM vectorizes the kernel convolution's independent sums (lanes never reorder a sum, so
+# the numbers stay those of the native build; the parity e2e test checks it).
+export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="${CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS:--C target-feature=+simd128}"
 wasm_cargo() {
   local sub="$1"; shift
   case "$WASM_TOOLCHAIN" in
