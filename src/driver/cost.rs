@@ -37,7 +37,7 @@ pub struct MachineRates {
 
 /// This project's 2-core machine, natively (one core per model), from `ullt bench` on
 /// 2026-12-14: 1.1e8 interactions/s; the convolution and lattice rates fitted to the
-/// measured `bo105-hover` runs (the README's speed table). The page runs 1.5–2× slower.
+/// measured `bo105-hover` runs (the README's speed table). The page runs about 1.3× slower.
 pub const THIS_MACHINE: MachineRates =
     MachineRates { evaluations_per_s: 1.1e8, multiply_adds_per_s: 2.0e9, lattice_nodes_per_s: 1.0e8 };
 

@@ -116,7 +116,7 @@ export function costText(engine, caseObj) {
     const mb = e.run.memory_bytes / 1e6;
     const s = e.run.seconds;
     const time = s < 60 ? `${s.toPrecision(2)} s` : s < 3600 ? `${(s / 60).toPrecision(2)} min` : `${(s / 3600).toPrecision(2)} h`;
-    return `Estimated cost: at most ${time} natively (the page runs 1.5–2× slower; a converged run stops earlier), ${mb.toPrecision(2)} MB.`;
+    return `Estimated cost: at most ${time} natively (the page runs about 1.3× slower; a converged run stops earlier), ${mb.toPrecision(2)} MB.`;
   } catch {
     return "";
   }
