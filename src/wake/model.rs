@@ -168,18 +168,31 @@ pub struct PrescribedWake {
     /// `(sin, cos)` of the turn back by `i` steps, for the row of index `i` (the same
     /// every step: laying the wake costs no transcendental after the first).
     turns: Vec<(f64, f64)>,
+    /// Rows the blade has shed so far; older rows were laid by a developed start.
+    shed: usize,
+    /// Set when a revolution closed: the next release also renews the start rows.
+    renew: bool,
 }
 
 impl PrescribedWake {
     /// A rotor's helical wake, turning at `spin`: descends at the momentum inflow of its
     /// own thrust.
     pub fn helix(freestream: DVec3, axis: DVec3, spin: f64, momentum: MomentumInflow) -> Self {
-        Self { freestream, axis, spin, momentum: Some(momentum), epoch: 0, turns: Vec::new() }
+        Self { freestream, axis, spin, momentum: Some(momentum), epoch: 0, turns: Vec::new(), shed: 0, renew: false }
     }
 
     /// A wake that the freestream carries away (fixed wings).
     pub fn carried(freestream: DVec3) -> Self {
-        Self { freestream, axis: DVec3::Z, spin: 0.0, momentum: None, epoch: 0, turns: Vec::new() }
+        Self {
+            freestream,
+            axis: DVec3::Z,
+            spin: 0.0,
+            momentum: None,
+            epoch: 0,
+            turns: Vec::new(),
+            shed: 0,
+            renew: false,
+        }
     }
 
     /// The velocity (m/s) of every node.
@@ -195,8 +208,26 @@ impl PrescribedWake {
 impl WakeModel for PrescribedWake {
     /// Releases the new row, then lays every row where its age puts it
     /// ([`RigidWake::lay_row`]) for the time the solver will pose the blade next.
+    ///
+    /// A rotor's rows older than the run (laid by a developed start, carrying its guessed
+    /// circulation) are renewed at the end of every revolution with the circulation the
+    /// blade shed at the same phase of the latest revolutions: the wake of a periodic
+    /// state, so the far wake forgets the start's guess as the near wake does.
     fn advance(&mut self, lattice: &mut WakeLattice, release: &Release, _field: &dyn InducedField) {
         lattice.release(release.te, release.gamma, release.max_rows);
+        self.shed += 1;
+        if std::mem::take(&mut self.renew) {
+            let period = self.momentum.as_ref().map_or(0, |m| m.window);
+            let shed = self.shed.min(lattice.rows.len());
+            if period > 0 && shed >= period {
+                for i in shed..lattice.rows.len() {
+                    // The newest shed row at the same phase: i − period·k < shed.
+                    let src = i - period * ((i - shed) / period + 1);
+                    let g = lattice.rows[src].gamma.clone();
+                    lattice.rows[i].gamma = g;
+                }
+            }
+        }
         let rigid = self.rigid().expect("a prescribed wake is rigid");
         while self.turns.len() < lattice.rows.len() {
             self.turns.push(rigid.turn(self.turns.len(), release.dt));
@@ -210,6 +241,7 @@ impl WakeModel for PrescribedWake {
         if let Some(m) = &mut self.momentum {
             if m.push(axial_force) {
                 self.epoch += 1;
+                self.renew = true;
             }
         }
     }

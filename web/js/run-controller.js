@@ -40,7 +40,12 @@ export function progressText(caseObj, s, elapsedMs) {
   }
   parts.push(`step ${s.stepsDone}/${s.totalSteps}`);
   if (s.state === "done") parts.push(`done in ${(elapsedMs / 1000).toFixed(2)} s`);
-  else if (s.stepsDone > 0) parts.push(`${fmtEta(((s.totalSteps - s.stepsDone) * elapsedMs) / s.stepsDone / 1000)} left`);
+  else if (s.stepsDone > 0) {
+    // Every step costs about the same (a rotor starts from a developed wake), so the rate so
+    // far holds; a run that stops at convergence ends before its cap.
+    const bound = caseObj.kind === "rotor" && caseObj.solver.convergence_tolerance ? "at most " : "";
+    parts.push(`${bound}${fmtEta(((s.totalSteps - s.stepsDone) * elapsedMs) / s.stepsDone / 1000)} left`);
+  }
   return parts.join(" · ");
 }
 
