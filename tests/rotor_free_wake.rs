@@ -2,8 +2,8 @@
 //! and every wake node stays finite, the last revolution's thrust stays between 0.2 and
 //! 1.6 times the prescribed-wake mean (the 2/rev pitch alone swings it by about ±33%), the
 //! wake descends below the disk, and the mean thrust is within 25% of the prescribed
-//! wake's: a sanity band, not an accuracy claim. Measured: −17.7%, with a last-revolution
-//! swing of −68%/+49%. (Until the far wake was merged in chords of at most 20° of azimuth
+//! wake's: a sanity band, not an accuracy claim. Measured: −18.2%, with a last-revolution
+//! swing of −51%/+70% about the free wake's own mean. (Until the far wake was merged in chords of at most 20° of azimuth
 //! it was merged in 160° chords at this step, and the two wakes agreed within 5%; with a
 //! faithful far wake the free wake's tip vortices, which pass closer under the next blade
 //! than the helix's, take more thrust. How close is the free-wake issue's study.)
