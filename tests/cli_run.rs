@@ -69,3 +69,18 @@ fn stopped_run_names_step_and_section_and_keeps_histories() {
     assert!(v["error"].as_str().unwrap().contains("step 1"));
     assert!(csv.exists());
 }
+
+#[test]
+fn a_case_priced_over_the_limit_needs_force() {
+    // The presets' BO-105 with a free wake: O(N²) per step, hours by the cost model
+    // (`ullt estimate`), far over `ullt run`'s 10 minutes.
+    let mut case = rotor_preset("bo105-hover");
+    case.solver.wake = ullt::case::WakeKind::Free;
+    let path = temp("free.json");
+    std::fs::write(&path, serde_json::to_string(&ullt::case::Case::Rotor(case)).unwrap()).unwrap();
+    let out = ullt(&["run", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--force") && err.contains("would take up to"), "{err}");
+    assert!(out.stdout.is_empty(), "nothing ran");
+}

@@ -38,8 +38,9 @@ commands:
                                  2D frequency response (Theodorsen check)
   presets                        list the built-in cases
   preset NAME                    print one built-in case as JSON
-  run CASE.json|NAME [--csv FILE]
-                                 run a case, print the result JSON
+  run CASE.json|NAME [--csv FILE] [--force]
+                                 run a case, print the result JSON (refused above
+                                 10 min by the cost model unless --force)
   estimate CASE.json|NAME        predicted work, memory and time of a run (JSON)
   bench [--quick] [--json | --json-out FILE]
                                  time Biot-Savart and the presets (measured, not asserted)

@@ -1,11 +1,13 @@
-//! `ullt run CASE.json|NAME [--csv FILE]`: runs every model of a case
-//! ([`crate::driver::run_case`]) and prints the result JSON.
+//! `ullt run CASE.json|NAME [--csv FILE] [--force]`: runs every model of a case
+//! ([`crate::driver::run_case`]) and prints the result JSON. A case the cost model prices
+//! above [`RUN_LIMIT_S`] is refused (exit 2, with the estimate) unless `--force`.
 
 use super::CliError;
 use crate::case::presets;
 use crate::case::result::{ModelResult, RunResult};
 use crate::case::validate::parse_case;
 use crate::case::Case;
+use crate::driver::cost::estimate_json;
 use crate::driver::run_case;
 
 /// Reads a case from a preset name or a file path; a bad case is a usage error naming the
@@ -67,21 +69,50 @@ pub fn histories_csv(result: &RunResult) -> String {
     out
 }
 
+/// The most a run may cost by the cost model (s, natively) before `ullt run` asks for
+/// `--force`: ten minutes, so nothing a user types runs for hours unasked.
+pub const RUN_LIMIT_S: f64 = 600.0;
+
+/// `42 s`, `12 min`, `3.5 h`, `4.1 days`.
+fn human_seconds(s: f64) -> String {
+    if s < 60.0 {
+        format!("{s:.0} s")
+    } else if s < 3600.0 {
+        format!("{:.0} min", s / 60.0)
+    } else if s < 86400.0 {
+        format!("{:.1} h", s / 3600.0)
+    } else {
+        format!("{:.1} days", s / 86400.0)
+    }
+}
+
 /// The `run` command.
 pub fn run(args: &[String]) -> Result<String, CliError> {
+    let mut force = false;
     let mut case_arg = None;
     let mut csv = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--csv" => csv = Some(it.next().ok_or_else(|| CliError::usage("--csv needs a file name"))?.clone()),
+            "--force" => force = true,
             s if s.starts_with("--") => return Err(CliError::usage(format!("unknown option '{s}' for run"))),
             s if case_arg.is_none() => case_arg = Some(s.to_string()),
             s => return Err(CliError::usage(format!("unexpected argument '{s}'"))),
         }
     }
-    let case_arg = case_arg.ok_or_else(|| CliError::usage("usage: ullt run CASE.json|NAME [--csv FILE]"))?;
+    let case_arg = case_arg.ok_or_else(|| CliError::usage("usage: ullt run CASE.json|NAME [--csv FILE] [--force]"))?;
     let case = load_case(&case_arg)?;
+    let estimate = estimate_json(&case).map_err(CliError::usage)?;
+    let seconds = estimate["run"]["seconds"].as_f64().unwrap_or(f64::INFINITY);
+    if seconds > RUN_LIMIT_S && !force {
+        return Err(CliError::usage(format!(
+            "'{case_arg}' would take up to {} by the cost model (see 'ullt estimate'), over the {} s this \
+             command runs unasked; add --force to run it anyway",
+            human_seconds(seconds),
+            RUN_LIMIT_S
+        )));
+    }
     let (result, error) = run_case(&case).map_err(CliError::usage)?;
     if let Some(path) = &csv {
         std::fs::write(path, histories_csv(&result))
