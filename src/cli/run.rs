@@ -7,7 +7,7 @@ use crate::case::presets;
 use crate::case::result::{ModelResult, RunResult};
 use crate::case::validate::parse_case;
 use crate::case::Case;
-use crate::driver::cost::estimate_json;
+use crate::driver::cost::estimate_run;
 use crate::driver::run_case;
 
 /// Reads a case from a preset name or a file path; a bad case is a usage error naming the
@@ -103,8 +103,7 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
     }
     let case_arg = case_arg.ok_or_else(|| CliError::usage("usage: ullt run CASE.json|NAME [--csv FILE] [--force]"))?;
     let case = load_case(&case_arg)?;
-    let estimate = estimate_json(&case).map_err(CliError::usage)?;
-    let seconds = estimate["run"]["seconds"].as_f64().unwrap_or(f64::INFINITY);
+    let seconds = estimate_run(&case).map_err(CliError::usage)?.seconds;
     if seconds > RUN_LIMIT_S && !force {
         return Err(CliError::usage(format!(
             "'{case_arg}' would take up to {} by the cost model (see 'ullt estimate'), over the {} s this \

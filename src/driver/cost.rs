@@ -62,22 +62,38 @@ pub struct CostEstimate {
     pub seconds: f64,
 }
 
+/// The prediction for a whole run: every model, and the run as `ullt run` runs them.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RunEstimate {
+    /// Per model key.
+    pub models: std::collections::BTreeMap<&'static str, CostEstimate>,
+    /// The longest model's time (s): the models run in parallel, one thread each.
+    pub seconds: f64,
+    /// The models' memory summed (bytes).
+    pub memory_bytes: f64,
+}
+
+/// [`estimate`] for every model of `case`.
+pub fn estimate_run(case: &Case) -> Result<RunEstimate, String> {
+    let mut run = RunEstimate::default();
+    for &m in &case.solver().models {
+        let e = estimate(case, m)?;
+        run.seconds = run.seconds.max(e.seconds);
+        run.memory_bytes += e.memory_bytes;
+        run.models.insert(m.key(), e);
+    }
+    Ok(run)
+}
+
 /// The prediction for every model of `case` as JSON (what `ullt estimate` prints and the
 /// page shows): per model the [`CostEstimate`], and the run as `ullt run` runs it (the
 /// models in parallel, one thread each): the longest model's time, the summed memory.
 pub fn estimate_json(case: &Case) -> Result<serde_json::Value, String> {
-    let mut models = std::collections::BTreeMap::new();
-    let (mut seconds, mut memory): (f64, f64) = (0.0, 0.0);
-    for &m in &case.solver().models {
-        let e = estimate(case, m)?;
-        seconds = seconds.max(e.seconds);
-        memory += e.memory_bytes;
-        models.insert(m.key(), e);
-    }
+    let run = estimate_run(case)?;
     Ok(serde_json::json!({
         "case": case.name(),
-        "models": models,
-        "run": { "seconds": seconds, "memory_bytes": memory, "threads": models.len() },
+        "models": run.models,
+        "run": { "seconds": run.seconds, "memory_bytes": run.memory_bytes, "threads": run.models.len() },
         "rates": {
             "evaluations_per_s": THIS_MACHINE.evaluations_per_s,
             "multiply_adds_per_s": THIS_MACHINE.multiply_adds_per_s,

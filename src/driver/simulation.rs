@@ -37,6 +37,10 @@ pub struct Simulation {
     excitation_per_rev: Vec<f64>,
     /// Rotor: stop when a revolution changes the mean thrust by less than this fraction.
     convergence_tolerance: Option<f64>,
+    /// Rotor: the mean thrust of every full revolution so far (N).
+    revolution_means: Vec<f64>,
+    /// Rotor: the relative change of each revolution's mean thrust against the previous.
+    relative_changes: Vec<f64>,
     history: History,
     error: Option<SolverError>,
 }
@@ -81,6 +85,8 @@ impl Simulation {
             steps_per_rev: st.steps_per_rev,
             excitation_per_rev: setup::excitation_per_rev(case),
             convergence_tolerance: case.solver.convergence_tolerance,
+            revolution_means: Vec::new(),
+            relative_changes: Vec::new(),
             history: History::default(),
             error: None,
         })
@@ -101,6 +107,8 @@ impl Simulation {
             steps_per_rev: 0,
             excitation_per_rev: Vec::new(),
             convergence_tolerance: None,
+            revolution_means: Vec::new(),
+            relative_changes: Vec::new(),
             history: History::default(),
             error: None,
         })
@@ -145,31 +153,31 @@ impl Simulation {
         self.error.is_some() || self.steps_done() >= self.total_steps || self.converged()
     }
 
-    /// The mean thrust of every full revolution so far (N; rotor).
-    fn revolution_means(&self) -> Vec<f64> {
-        if self.steps_per_rev == 0 {
-            return Vec::new();
+    /// Records a revolution's mean thrust when the step just taken closed one (rotor), and
+    /// `|T̄_k − T̄_{k−1}| / |T̄_k|` against the one before.
+    fn close_revolution(&mut self) {
+        let (spr, n) = (self.steps_per_rev, self.history.force.len());
+        if spr == 0 || n % spr != 0 {
+            return;
         }
-        let spr = self.steps_per_rev;
-        self.history.force.chunks_exact(spr).map(|c| c.iter().sum::<f64>() / spr as f64).collect()
-    }
-
-    /// `|T̄_k − T̄_{k−1}| / |T̄_k|` for every full revolution after the first (rotor).
-    fn relative_changes(&self) -> Vec<f64> {
-        self.revolution_means().windows(2).map(|w| (w[1] - w[0]).abs() / w[1].abs()).collect()
+        let mean = self.history.force[n - spr..].iter().sum::<f64>() / spr as f64;
+        if let Some(prev) = self.revolution_means.last() {
+            self.relative_changes.push((mean - prev).abs() / mean.abs());
+        }
+        self.revolution_means.push(mean);
     }
 
     /// The relative change of the mean thrust over the last two full revolutions (rotor;
     /// `None` before two).
     pub fn last_relative_change(&self) -> Option<f64> {
-        self.relative_changes().last().copied()
+        self.relative_changes.last().copied()
     }
 
     /// True when the last two revolutions each changed the mean thrust by less than
     /// `tolerance`. Two, not one: in the start transient the mean thrust overshoots, and
     /// one revolution can land next to the previous one on its way back.
     fn converged_within(&self, tolerance: f64) -> bool {
-        match self.relative_changes().as_slice() {
+        match self.relative_changes.as_slice() {
             [.., a, b] => *a < tolerance && *b < tolerance,
             _ => false,
         }
@@ -205,6 +213,7 @@ impl Simulation {
                     self.history.time_s.push(t);
                     self.history.force.push(f);
                     self.history.torque.push(q);
+                    self.close_revolution();
                 }
                 Err(e) => {
                     self.error = Some(e.clone());

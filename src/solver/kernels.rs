@@ -101,19 +101,19 @@ impl<S: LiftingSystem> Solver<S> {
         let np = n * self.probes.len();
         let rc = self.num.core_radius;
         let dt = self.num.dt;
-        let mut ahead = vec![DVec3::ZERO; pose.te.len()];
+        // The panel's two rows as the wake model lays them (lattice row i: age i + 1); a
+        // group's last row is the next group's first.
+        let start = k.groups.last().map_or(0, |g| g.end);
+        let mut ahead = pose.te.clone();
+        if start > 0 {
+            rigid.lay_row(&pose.te, start, start, dt, &mut ahead);
+        }
         let mut last = vec![DVec3::ZERO; pose.te.len()];
         loop {
             let start = k.groups.last().map_or(0, |g| g.end);
             let end = start + group_size(start, self.num.merging);
             if end > rows.min(self.num.max_rows) {
                 break;
-            }
-            // The panel's two rows as the wake model lays them (lattice row i: age i + 1).
-            if start == 0 {
-                ahead.clone_from(&pose.te);
-            } else {
-                rigid.lay_row(&pose.te, start, start, dt, &mut ahead);
             }
             rigid.lay_row(&pose.te, end, end, dt, &mut last);
             // Unit trailed filament at every node, then T_b[., m] = t[m + 1] − t[m].
@@ -131,6 +131,7 @@ impl<S: LiftingSystem> Solver<S> {
                 k.shed.push(self.unit_shed_kernel(pose, pts, line, &last));
             }
             k.groups.push(start..end);
+            std::mem::swap(&mut ahead, &mut last);
         }
     }
 

@@ -142,11 +142,7 @@ impl<S: LiftingSystem> Solver<S> {
     /// pose of the next step, computed by `influence` (kernels fall back to direct sums
     /// where they do not apply). For checking one path against the other.
     pub fn known_wake_influence(&mut self, influence: Influence) -> Vec<f64> {
-        let t_new = (self.step + 1) as f64 * self.num.dt;
-        let mut pose = self.pose.clone();
-        self.system.pose(t_new, &mut pose);
-        let pts = self.probe_points(&pose);
-        let line = pose.line_points();
+        let (pose, pts, line) = self.next_pose();
         let saved = self.num.influence;
         self.num.influence = influence;
         let w = match self.refresh_kernels(&pose, &pts, &line) {
@@ -185,27 +181,24 @@ impl<S: LiftingSystem> Solver<S> {
     /// Advances one time step (phases 1–6 of the module docs). On error the solver stays
     /// at its last good state.
     pub fn step(&mut self) -> Result<(), SolverError> {
-        let t_new = (self.step + 1) as f64 * self.num.dt;
         let step_no = self.step + 1;
         // 1. Pose, on a copy.
-        let mut pose = self.pose.clone();
-        self.system.pose(t_new, &mut pose);
-        let pts = self.probe_points(&pose);
-        let line = pose.line_points();
+        let (pose, pts, line) = self.next_pose();
         // 2–3. What the known wake and the unknown new row induce: from kernels where the
         //      wake is rigid in the blade frame, by direct sums otherwise.
-        let (w_old, a) = match self.refresh_kernels(&pose, &pts, &line) {
-            true => {
-                let k = self.kernels.as_ref().expect("refreshed");
-                (self.kernel_influence(k, &pose, &pts, &line), k.new_row.clone())
-            }
-            false => (self.old_wake_influence(&pose, &pts, &line), self.new_row_influence(&pose, &pts, &line)),
+        let direct_a;
+        let (w_old, a): (Vec<f64>, &[f64]) = if self.refresh_kernels(&pose, &pts, &line) {
+            let k = self.kernels.as_ref().expect("refreshed");
+            (self.kernel_influence(k, &pose, &pts, &line), &k.new_row)
+        } else {
+            direct_a = self.new_row_influence(&pose, &pts, &line);
+            (self.old_wake_influence(&pose, &pts, &line), &direct_a)
         };
         // 4. The bound circulation.
-        let circ = self.solve_circulation(&pose, &w_old, &a, step_no)?;
+        let circ = self.solve_circulation(&pose, &w_old, a, step_no)?;
         // 5. Loads and the sections' new states.
-        let (mut loads, states, i_ind) = self.loads(&pose, w_old, &a, &circ, step_no)?;
-        loads.t = t_new;
+        let (mut loads, states, i_ind) = self.loads(&pose, w_old, a, &circ, step_no)?;
+        loads.t = step_no as f64 * self.num.dt;
         self.states = states;
         self.i_ind_prev = Some(i_ind);
         self.gamma = circ.gamma;
@@ -217,6 +210,16 @@ impl<S: LiftingSystem> Solver<S> {
         self.step += 1;
         self.last = loads;
         Ok(())
+    }
+
+    /// Blade 0 at the end of the next step (a copy: the solver's own pose moves only when
+    /// the step succeeds), with its probe points and lifting-line points.
+    fn next_pose(&self) -> (BladePose, Vec<DVec3>, Vec<DVec3>) {
+        let mut pose = self.pose.clone();
+        self.system.pose((self.step + 1) as f64 * self.num.dt, &mut pose);
+        let pts = self.probe_points(&pose);
+        let line = pose.line_points();
+        (pose, pts, line)
     }
 
     /// The probe points of every section of blade 0 in `pose`, section-major.
