@@ -152,6 +152,7 @@ fn rotor_solver(wake_revolutions: f64) -> SolverSettings {
         far_wake_coarsening: None,
         free_wake_revolutions: None,
         free_wake_rows: None,
+        free_wake_method: None,
         chordwise_panels: None,
         tree_theta: None,
         free_wake_update_steps: None,

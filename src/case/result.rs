@@ -5,7 +5,8 @@
 //! model's [`Convergence`] (`last_relative_change`: fewer than two analysis windows ran (two
 //! revolutions, unless `window_revolutions` says more), so there is nothing to compare; `tolerance`: the case gives no `convergence_tolerance`, a
 //! fixed number of revolutions), and `ullt run --help` says the same. Every other optional
-//! field (`figure_of_merit`, `efficiency`, `span_mean_last_rev`, `wake_shape_ct`, `error`)
+//! field (`figure_of_merit`, `efficiency`, `span_mean_last_rev`, `wake_shape_ct`,
+//! `wake_relaxation_rms_r`, `error`)
 //! is left out when it has no value, and `convergence.window_revolutions` when it is 1. A NaN or an infinity never appears: validation refuses
 //! the cases that would make one (the fuzz test `case_fuzz` checks both on the runs it makes).
 
@@ -207,6 +208,11 @@ pub struct RotorModelResult {
     /// as `coefficients`, to keep the result enum's variants of a size).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wake_shape_ct: Option<Box<Vec<f64>>>,
+    /// The relaxed free wake (`solver.free_wake_method` `"relaxation"`): the RMS move of its
+    /// free nodes per relaxation, over the radius, oldest first (converged below 1e-4);
+    /// absent for every other wake.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wake_relaxation_rms_r: Option<Box<Vec<f64>>>,
     /// The closest pass of another blade's tip vortex to the lifting line at the last step
     /// (lifting lines on a rotor of two or more blades; absent otherwise). Nearer than
     /// about a chord, a lifting line over-reacts to it (see the README, *Hover wakes*).

@@ -132,6 +132,20 @@ impl WakeKind {
     pub const CHOICES: [(WakeKind, &'static str); 2] = [(WakeKind::Prescribed, "prescribed"), (WakeKind::Free, "free")];
 }
 
+/// How a rotor's free wake is solved (`solver.free_wake_method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FreeWakeMethod {
+    /// The wake's geometry in the blade's frame relaxed to its fixed point, with a rolled-up
+    /// far wake (`wake::model::RelaxedWake`): a rotor in steady hover or axial flight (no
+    /// pitch or flap harmonics). Experimental: it does not converge yet (README, *The
+    /// relaxed free wake*).
+    Relaxation,
+    /// Every node marched in time with the local flow from rest (`wake::model::FreeWake`):
+    /// the default; transients, harmonic motions and wings.
+    TimeMarching,
+}
+
 /// The shape of a rotor's prescribed wake, by its name: one of the wake layer's shapes
 /// (`wake::model::ROTOR_WAKE_SHAPES`: `"helix"`, the default, the momentum-theory helix the
 /// README's validated numbers use; `"landgrebe"`, Landgrebe's semi-empirical hover wake;
@@ -345,6 +359,10 @@ pub struct SolverSettings {
     /// [`DEFAULT_FREE_WAKE_REVOLUTIONS`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub free_wake_revolutions: Option<f64>,
+    /// Free wake, rotor: `"time-marching"` (the default) or `"relaxation"` (steady hover and
+    /// axial flight only; experimental). See [`FreeWakeMethod`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub free_wake_method: Option<FreeWakeMethod>,
     /// Free wake, wing: rows that move with the local flow (default: all).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub free_wake_rows: Option<u32>,

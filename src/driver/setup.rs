@@ -4,8 +4,8 @@
 
 use crate::case::polars::shipped_polar;
 use crate::case::{
-    CoreModel as CaseCore, Model, Planform as CasePlanform, ProbeSpacingSpec, RotorCase, RotorSpec, SolverSettings,
-    WakeKind, WingCase, COLLECTIVE_STATION_R, DEFAULT_CHORDWISE_PANELS, DEFAULT_FAR_WAKE_COARSENING,
+    CoreModel as CaseCore, FreeWakeMethod, Model, Planform as CasePlanform, ProbeSpacingSpec, RotorCase, RotorSpec,
+    SolverSettings, WakeKind, WingCase, COLLECTIVE_STATION_R, DEFAULT_CHORDWISE_PANELS, DEFAULT_FAR_WAKE_COARSENING,
     DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_FREE_WAKE_UPDATE_DEG, DEFAULT_TREE_THETA, DEFAULT_TWIST_ZERO_STATION_R,
     DEFAULT_WING_FREE_WAKE_UPDATE_STEPS,
 };
@@ -18,8 +18,8 @@ use crate::solver::{Influence, LiftingSystem, Numerics, SectionModel};
 use crate::wake::biot_savart::CoreModel;
 use crate::wake::lattice::{Cores, Merging, CORE_GROWTH_ALPHA};
 use crate::wake::model::{
-    peak_section, rotor_wake_shape, FreeWake, LandgrebeRotor, MomentumInflow, PrescribedWake, RotorWakeInputs,
-    WakeModel, DEFAULT_ROTOR_WAKE_SHAPE,
+    peak_section, rotor_wake_shape, FreeWake, LandgrebeRotor, MomentumInflow, PrescribedWake, RelaxedWake,
+    RotorWakeInputs, WakeModel, DEFAULT_ROTOR_WAKE_SHAPE,
 };
 use crate::wake::tree::TreeSettings;
 use crate::wing::{Planform, Wing, WingInput};
@@ -294,10 +294,36 @@ pub fn rotor_wake(case: &RotorCase, rotor: &Rotor, steps_per_rev: usize) -> Box<
         WakeKind::Free => {
             let free_revs = case.solver.free_wake_revolutions.unwrap_or(DEFAULT_FREE_WAKE_REVOLUTIONS);
             let free_rows = (free_revs * steps_per_rev as f64).round() as usize;
-            let update = free_wake_update_steps(&case.solver, Some(steps_per_rev));
-            Box::new(FreeWake::new(rotor.freestream(), rotor.axis(), rotor.omega, Some(momentum), free_rows, update))
+            match free_wake_method(case) {
+                FreeWakeMethod::Relaxation => Box::new(RelaxedWake::new(
+                    rotor.freestream(),
+                    rotor.axis(),
+                    rotor.omega,
+                    momentum,
+                    landgrebe_rotor(case, rotor),
+                    free_rows,
+                )),
+                FreeWakeMethod::TimeMarching => {
+                    let update = free_wake_update_steps(&case.solver, Some(steps_per_rev));
+                    Box::new(FreeWake::new(
+                        rotor.freestream(),
+                        rotor.axis(),
+                        rotor.omega,
+                        Some(momentum),
+                        free_rows,
+                        update,
+                    ))
+                }
+            }
         }
     }
+}
+
+/// How a rotor case's free wake is solved: the case's `solver.free_wake_method`, else time
+/// marching (the relaxation is opt-in while it does not converge: README, *The relaxed free
+/// wake*).
+pub fn free_wake_method(case: &RotorCase) -> FreeWakeMethod {
+    case.solver.free_wake_method.unwrap_or(FreeWakeMethod::TimeMarching)
 }
 
 /// What a semi-empirical wake (Landgrebe's, Kocurek & Tangler's) needs of a rotor:

@@ -98,6 +98,14 @@ pub(crate) trait Stepper: Send {
     fn shape_thrust_coefficients(&self) -> Vec<f64> {
         Vec::new()
     }
+    /// The relaxed wake's RMS node move over `R`, one per relaxation.
+    fn wake_relaxation_changes(&self) -> Vec<f64> {
+        Vec::new()
+    }
+    /// Whether the wake, where it iterates to a fixed point, is there (`WakeModel::settled`).
+    fn wake_settled(&self, _tolerance: f64) -> bool {
+        true
+    }
 }
 
 /// What differs between a rotor and a wing for the driver.
@@ -201,6 +209,12 @@ impl<S: Body> Stepper for Solver<S> {
     fn shape_thrust_coefficients(&self) -> Vec<f64> {
         self.wake_model().shape_thrust_coefficients().to_vec()
     }
+    fn wake_relaxation_changes(&self) -> Vec<f64> {
+        self.wake_model().relaxation_changes().to_vec()
+    }
+    fn wake_settled(&self, tolerance: f64) -> bool {
+        self.wake_model().settled(tolerance)
+    }
 }
 
 impl<S: Body> Stepper for Uvlm<S> {
@@ -246,6 +260,12 @@ impl<S: Body> Stepper for Uvlm<S> {
     }
     fn shape_thrust_coefficients(&self) -> Vec<f64> {
         self.wake_model().shape_thrust_coefficients().to_vec()
+    }
+    fn wake_relaxation_changes(&self) -> Vec<f64> {
+        self.wake_model().relaxation_changes().to_vec()
+    }
+    fn wake_settled(&self, tolerance: f64) -> bool {
+        self.wake_model().settled(tolerance)
     }
 }
 

@@ -10,7 +10,7 @@
 
 use crate::wake::biot_savart::{self, CoreModel, Segments};
 use crate::wake::lattice::{Cores, Merging, WakeLattice};
-use crate::wake::model::{sampled_velocities, InducedField};
+use crate::wake::model::InducedField;
 use crate::wake::tree::{SegmentTree, TreeSettings};
 use glam::{DMat3, DVec3};
 
@@ -74,16 +74,18 @@ pub(super) struct SystemField<'a> {
 }
 
 impl SystemField<'_> {
-    /// Every filament of blade 0: its own, then the wake's trailed and shed ones.
-    fn segments(&self, wake: &WakeLattice) -> Segments {
+    /// Every filament of blade 0: its own, then the wake's trailed and shed ones, those on
+    /// one line merged and those of no length left out ([`Segments::compacted`]: a wake
+    /// without coincident nodes, as a time-marched free wake's, keeps every filament).
+    fn segments(&self, wake: &WakeLattice, merging: Merging) -> Segments {
         let mut segs = Segments::with_capacity(self.blade.len() + wake.segment_count());
         for i in 0..self.blade.len() {
             let (a, b, g, rc) = self.blade.get(i);
             segs.push(a, b, g, rc);
         }
-        wake.trailed(self.origin, self.cores, Merging::NONE, &mut segs);
-        wake.shed(self.origin, self.cores, Merging::NONE, &mut segs);
-        segs
+        wake.trailed(self.origin, self.cores, merging, &mut segs);
+        wake.shed(self.origin, self.cores, merging, &mut segs);
+        segs.compacted()
     }
 
     /// The velocity (m/s) at every node of `wake` (newest row first).
@@ -95,7 +97,7 @@ impl SystemField<'_> {
 
 impl InducedField for SystemField<'_> {
     fn sampler<'a>(&'a self, wake: &'a WakeLattice) -> Box<dyn Fn(DVec3) -> DVec3 + 'a> {
-        let segs = self.segments(wake);
+        let segs = self.segments(wake, Merging::NONE);
         let cm = self.core_model;
         Box::new(move |p| {
             on_images(self.images, p, Some(cm), Some(cm), |y, c| biot_savart::induced_velocity(y, &segs, c))
@@ -105,10 +107,20 @@ impl InducedField for SystemField<'_> {
     /// With a tree: one tree over every image's filaments (blade 0's turned onto each
     /// blade), so a far cluster holds all blades' wake below it; without, the direct sums.
     fn velocities(&self, wake: &WakeLattice, points: &[DVec3]) -> Vec<DVec3> {
+        self.velocities_merged(wake, points, Merging::NONE)
+    }
+
+    fn velocities_merged(&self, wake: &WakeLattice, points: &[DVec3], merging: Merging) -> Vec<DVec3> {
+        let segs = self.segments(wake, merging);
         let Some(tree) = self.tree else {
-            return sampled_velocities(self, wake, points);
+            let cm = self.core_model;
+            return points
+                .iter()
+                .map(|&p| {
+                    on_images(self.images, p, Some(cm), Some(cm), |y, c| biot_savart::induced_velocity(y, &segs, c))
+                })
+                .collect();
         };
-        let segs = self.segments(wake);
         let tree_segs = system_tree(self.images, &segs, tree.leaf_size);
         let mut out = vec![DVec3::ZERO; points.len()];
         tree_segs.velocity_many(points, self.core_model, tree.theta, &mut out);

@@ -236,6 +236,40 @@ impl Segments {
         self.terms.push(segment_terms(b - a, gamma, rc));
     }
 
+    /// The same filaments with every run of consecutive segments that share both ends and
+    /// the core radius merged into one of their summed circulation, and every segment of
+    /// no length (`a == b`, which induces nothing) left out.
+    ///
+    /// A rolled-up wake lays the trailed filaments of one side of the blade on one line
+    /// (the relaxed wake's tip and root vortices, `super::model::RelaxedWake`), and the
+    /// shed filaments between coincident nodes have no length: merged, a far-wake row costs
+    /// three filaments, not `2n + 1`. A set without coincident neighbours comes back
+    /// unchanged, bit for bit; merged ones differ from the separate ones by the rounding of
+    /// the summed circulation (the kernel is linear in it).
+    pub fn compacted(&self) -> Segments {
+        let mut out = Segments::with_capacity(self.len());
+        let mut run: Option<(DVec3, DVec3, f64, f64)> = None;
+        for i in 0..self.len() {
+            let (a, b, g, rc) = self.get(i);
+            if a == b {
+                continue;
+            }
+            match &mut run {
+                Some((ra, rb, rg, rrc)) if *ra == a && *rb == b && *rrc == rc => *rg += g,
+                _ => {
+                    if let Some((ra, rb, rg, rrc)) = run.take() {
+                        out.push(ra, rb, rg, rrc);
+                    }
+                    run = Some((a, b, g, rc));
+                }
+            }
+        }
+        if let Some((ra, rb, rg, rrc)) = run {
+            out.push(ra, rb, rg, rrc);
+        }
+        out
+    }
+
     /// Segment `i` as `(a, b, gamma, rc)`.
     pub fn get(&self, i: usize) -> (DVec3, DVec3, f64, f64) {
         (

@@ -8,7 +8,9 @@
 use super::checker::{Checker, TABLE_END_SLACK};
 use super::ranges::*;
 use crate::case::polars::{shipped_polar, shipped_polars};
-use crate::case::schema::{Airfoil, Camber, Drag, Model, Motion, Operation, PolarSource, RotorCase, RotorSpec};
+use crate::case::schema::{
+    Airfoil, Camber, Drag, FreeWakeMethod, Model, Motion, Operation, PolarSource, RotorCase, RotorSpec, WakeKind,
+};
 use crate::section::mean_line::MeanLine;
 
 impl Checker {
@@ -21,7 +23,30 @@ impl Checker {
         self.solver_common(&case.solver);
         self.solver_rotor(&case.solver);
         self.surface_rotor(case);
+        self.free_wake_method(case);
         self.rotor_work(&case.solver);
+    }
+
+    /// `solver.free_wake_method`: a free-wake setting; the relaxation solves a steady wake,
+    /// so it takes no pitch or flap harmonics.
+    fn free_wake_method(&mut self, case: &RotorCase) {
+        let Some(method) = case.solver.free_wake_method else {
+            return;
+        };
+        let name = match method {
+            FreeWakeMethod::Relaxation => "\"relaxation\"",
+            FreeWakeMethod::TimeMarching => "\"time-marching\"",
+        };
+        if case.solver.wake != WakeKind::Free {
+            self.err("solver.free_wake_method", name, "a free-wake setting: leave it out, or set solver.wake \"free\"");
+        } else if method == FreeWakeMethod::Relaxation && !(case.motion.pitch.is_empty() && case.motion.flap.is_empty())
+        {
+            self.err(
+                "solver.free_wake_method",
+                name,
+                "relaxes a steady wake (hover, axial flight): with pitch or flap harmonics use \"time-marching\"",
+            );
+        }
     }
 
     /// The lifting surface ("uvlm") on a rotor: linear, so an airfoil polar is refused.

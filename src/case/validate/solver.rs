@@ -130,6 +130,9 @@ impl Checker {
         if let Some(v) = s.free_wake_revolutions {
             self.err("solver.free_wake_revolutions", fmt_f64(v), "a rotor setting; a wing uses free_wake_rows");
         }
+        if s.free_wake_method.is_some() {
+            self.err("solver.free_wake_method", "", "a rotor setting; a wing's free wake is marched in time");
+        }
         if let Some(v) = &s.prescribed_wake {
             self.err(
                 "solver.prescribed_wake",

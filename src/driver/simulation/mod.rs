@@ -14,7 +14,7 @@ use crate::case::{Case, Model, RotorCase, WingCase, DEFAULT_CONVERGENCE_TOLERANC
 use crate::rotor::Rotor;
 use crate::solver::{Influence, SolverError};
 use crate::wake::lattice::trailed_strength;
-use crate::wake::model::{fixed_point_distance, peak_section};
+use crate::wake::model::peak_section;
 use crate::wake::tree::TreeSettings;
 use glam::DVec3;
 use revolutions::Revolutions;
@@ -164,13 +164,13 @@ impl Simulation {
         self.converged_within(self.convergence_tolerance.unwrap_or(DEFAULT_CONVERGENCE_TOLERANCE))
     }
 
-    /// The mean thrust changed by less than `tolerance` over the last two revolutions and,
-    /// on a semi-empirical wake, the laid `C_T` is estimated within `tolerance` of its
-    /// fixed point ([`fixed_point_distance`]: a shape iterated at a slope near 1 moves the
-    /// thrust little per revolution while still far from where it settles).
+    /// The mean thrust changed by less than `tolerance` over the last two revolutions and
+    /// the wake, where it iterates to a fixed point, is there (`WakeModel::settled`: a
+    /// semi-empirical wake's laid `C_T` estimated within `tolerance` of its fixed point, as
+    /// a shape iterated at a slope near 1 moves the thrust little per revolution while
+    /// still far from where it settles; the relaxed wake's nodes).
     fn converged_within(&self, tolerance: f64) -> bool {
-        self.revolutions.converged_within(tolerance)
-            && fixed_point_distance(&self.engine.shape_thrust_coefficients()).is_none_or(|d| d < tolerance)
+        self.revolutions.converged_within(tolerance) && self.engine.wake_settled(tolerance)
     }
 
     /// The error that stopped the run, if any.

@@ -53,6 +53,7 @@ pub(super) fn rotor(sim: &Simulation, sys: &Rotor) -> RotorModelResult {
         sim.excitation_per_rev.iter().map(|&f| harmonic(&azimuth[from..n], &h.force[from..n], f, whole)).collect();
     let (thrust_mean, torque_mean) = (mean(&h.force), mean(&h.torque));
     let shape_ct = sim.engine.shape_thrust_coefficients();
+    let relaxation = sim.engine.wake_relaxation_changes();
     RotorModelResult {
         time_s: h.time_s.clone(),
         azimuth_deg: azimuth.iter().map(|a| a * 180.0 / PI).collect(),
@@ -75,6 +76,7 @@ pub(super) fn rotor(sim: &Simulation, sys: &Rotor) -> RotorModelResult {
         span_mean_last_rev: span_means(sim, sys),
         wake_inflow_m_s: sim.engine.wake_inflow(),
         wake_shape_ct: (!shape_ct.is_empty()).then(|| Box::new(shape_ct)),
+        wake_relaxation_rms_r: (!relaxation.is_empty()).then(|| Box::new(relaxation)),
         closest_vortex_pass: sim.closest_vortex_pass().map(Box::new),
         convergence: Box::new(Convergence {
             revolutions_run: n as f64 / sim.steps_per_rev() as f64,

@@ -153,7 +153,7 @@ impl WakeModel for FreeWake {
 
     fn rotor(&self) -> Option<RotorWake<'_>> {
         let momentum = self.momentum.as_ref()?;
-        Some(RotorWake { momentum, shape_thrust_coefficients: &[] })
+        Some(RotorWake { momentum, shape_thrust_coefficients: &[], relaxation_changes: &[] })
     }
 
     /// None: a free wake starts impulsively and builds its own wake. (Started from the

@@ -3,17 +3,18 @@
 //! ([`RigidWake`]), so that the solvers may build influence kernels once per epoch.
 
 use super::momentum::MomentumInflow;
-use super::semi_empirical::{next_laid_ct, LandgrebeRotor, SemiEmpirical, SemiEmpiricalShape};
+use super::semi_empirical::{fixed_point_distance, next_laid_ct, LandgrebeRotor, SemiEmpirical, SemiEmpiricalShape};
 use super::{InducedField, Release, RotorWake, RotorWakeInputs, WakeModel};
 use crate::wake::lattice::WakeLattice;
 use glam::DVec3;
+use std::sync::Arc;
 
 /// A wake whose rows, seen from the blade, sit where their age alone puts them: every node
 /// left the trailing edge and has moved since with one uniform `velocity` while the system
 /// turned at `spin` about `+z` (0 for a wing), and (a semi-empirical `shape`) has moved
 /// further as the shape's formulas of its wake age say. Influence kernels built on it hold
 /// until its `epoch` changes.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RigidWake {
     /// The velocity every node has moved with (m/s), inertial frame: the helix's
     /// `u∞ − v â`, or the freestream alone under a semi-empirical shape.
@@ -27,7 +28,7 @@ pub struct RigidWake {
 }
 
 /// The wake's shape on top of the uniform motion of [`RigidWake::velocity`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum WakeShape {
     /// Nothing more: the momentum-theory helix (rotor) or the flat sheet (wing).
     Uniform,
@@ -35,6 +36,52 @@ pub enum WakeShape {
     /// a contracting tip vortex with a two-rate descent and an inboard sheet, with
     /// Landgrebe's coefficients or Kocurek & Tangler's.
     SemiEmpirical(SemiEmpiricalShape),
+    /// Every node's place by its age, tabulated ([`WakeTable`]): the relaxed free wake's
+    /// geometry ([`super::RelaxedWake`]). The table holds the whole motion, the freestream's
+    /// included ([`RigidWake::velocity`] is zero under it).
+    Table(Arc<WakeTable>),
+}
+
+/// A wake's geometry in the blade's frame as a table: where each node of a row sits when
+/// the row is `a` time steps old, in the frame the blade had when it released the row,
+/// turned so that the trailing edge's tip lies on `+x` (`+z` the spin axis:
+/// [`blade_frame`]). Laid behind a trailing edge `te` for a row turned back by `(s, c)`, a
+/// node is the table's point turned about `z` by the trailing edge's angle and `(s, c)`
+/// ([`RigidWake::lay_row_turned`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WakeTable {
+    /// `rows[a][k]`: node `k` at age `a` steps (m); `rows[0]` the trailing edge.
+    pub rows: Vec<Vec<DVec3>>,
+    /// Each node's move per step beyond the last row (m): rows older than the table drift
+    /// on with it.
+    pub drift: Vec<DVec3>,
+}
+
+/// `(sin, cos)` of the angle about `z` of the trailing edge `te`'s tip node (the last):
+/// the turn from a [`WakeTable`]'s frame to the blade's now. Taken from the point itself,
+/// not from a trigonometric function of the azimuth, so that laying a table costs a square
+/// root per row.
+pub fn blade_frame(te: &[DVec3]) -> (f64, f64) {
+    match te.last() {
+        Some(p) if p.x != 0.0 || p.y != 0.0 => {
+            let r = libm::hypot(p.x, p.y);
+            (p.y / r, p.x / r)
+        }
+        _ => (0.0, 1.0),
+    }
+}
+
+impl WakeTable {
+    /// Node `k` at age `age` steps: the table's row, or beyond it the last row carried on
+    /// by the drift.
+    pub fn at(&self, age: usize, k: usize) -> DVec3 {
+        let last = self.rows.len() - 1;
+        if age <= last {
+            self.rows[age][k]
+        } else {
+            self.rows[last][k] + self.drift[k] * (age - last) as f64
+        }
+    }
 }
 
 impl RigidWake {
@@ -66,6 +113,14 @@ impl RigidWake {
                 }
             }
             WakeShape::SemiEmpirical(l) => l.lay(te, (s, c), self.spin.abs() * age, shift, out),
+            WakeShape::Table(t) => {
+                let (sf, cf) = blade_frame(te);
+                let (s, c) = (s * cf + c * sf, c * cf - s * sf);
+                for (k, o) in out.iter_mut().enumerate() {
+                    let p = t.at(age_steps, k);
+                    *o = DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z) + shift;
+                }
+            }
         }
     }
 }
@@ -182,6 +237,22 @@ impl PrescribedWake {
     }
 }
 
+/// Gives every row of `lattice` older than the `shed` rows the blade has shed (rows laid by
+/// a developed start, carrying its guessed circulation) the circulation of the newest shed
+/// row at the same phase of the `period` (steps; a revolution), once a whole period has been
+/// shed: the wake of a periodic state, so that the far wake forgets the start's guess.
+pub(super) fn renew_start_rows(lattice: &mut WakeLattice, shed: usize, period: usize) {
+    let shed = shed.min(lattice.rows.len());
+    if period > 0 && shed >= period {
+        for i in shed..lattice.rows.len() {
+            // The newest shed row at the same phase: i − period·k < shed.
+            let src = i - period * ((i - shed) / period + 1);
+            let g = lattice.rows[src].gamma.clone();
+            lattice.rows[i].gamma = g;
+        }
+    }
+}
+
 /// The `"helix"` row of [`super::ROTOR_WAKE_SHAPES`]: [`PrescribedWake::helix`].
 pub(super) fn helix_shape(i: RotorWakeInputs) -> Box<dyn WakeModel> {
     Box::new(PrescribedWake::helix(i.freestream, i.axis, i.omega, i.momentum))
@@ -199,16 +270,7 @@ impl WakeModel for PrescribedWake {
         lattice.release(release.te, release.gamma, release.max_rows);
         self.shed += 1;
         if std::mem::take(&mut self.renew) {
-            let period = self.momentum.as_ref().map_or(0, |m| m.window);
-            let shed = self.shed.min(lattice.rows.len());
-            if period > 0 && shed >= period {
-                for i in shed..lattice.rows.len() {
-                    // The newest shed row at the same phase: i − period·k < shed.
-                    let src = i - period * ((i - shed) / period + 1);
-                    let g = lattice.rows[src].gamma.clone();
-                    lattice.rows[i].gamma = g;
-                }
-            }
+            renew_start_rows(lattice, self.shed, self.momentum.as_ref().map_or(0, |m| m.window));
         }
         let rigid = self.rigid().expect("a prescribed wake is rigid");
         while self.turns.len() < lattice.rows.len() {
@@ -236,7 +298,11 @@ impl WakeModel for PrescribedWake {
 
     fn rotor(&self) -> Option<RotorWake<'_>> {
         let momentum = self.momentum.as_ref()?;
-        Some(RotorWake { momentum, shape_thrust_coefficients: &self.ct_laid })
+        Some(RotorWake { momentum, shape_thrust_coefficients: &self.ct_laid, relaxation_changes: &[] })
+    }
+
+    fn settled(&self, tolerance: f64) -> bool {
+        fixed_point_distance(&self.ct_laid).is_none_or(|d| d < tolerance)
     }
 
     fn rigid(&self) -> Option<RigidWake> {

@@ -46,17 +46,19 @@
 mod free;
 mod helix;
 mod momentum;
+mod relaxed;
 mod semi_empirical;
 
 pub use free::FreeWake;
-pub use helix::{PrescribedWake, RigidWake, WakeShape};
+pub use helix::{PrescribedWake, RigidWake, WakeShape, WakeTable};
 pub use momentum::{momentum_inflow, MomentumInflow};
+pub use relaxed::{bands, near_wake_rows, RelaxedWake, INNER_ITERATIONS, NODE_TOLERANCE, RELAXATION, ROOT_BANDS};
 pub use semi_empirical::{
     fixed_point_distance, next_laid_ct, peak_section, roll_up, KocurekTangler, LandgrebeRotor, SemiEmpirical,
     SemiEmpiricalShape, ROLL_UP_AGE, SECANT_BASE, SECANT_SLOPE,
 };
 
-use super::lattice::WakeLattice;
+use super::lattice::{Merging, WakeLattice};
 use glam::DVec3;
 
 /// What a rotor's prescribed wake shape is built from: the rotor as the wake sees it.
@@ -156,6 +158,15 @@ pub trait InducedField {
     fn velocities(&self, wake: &WakeLattice, points: &[DVec3]) -> Vec<DVec3> {
         sampled_velocities(self, wake, points)
     }
+
+    /// [`Self::velocities`] with the wake's rows merged in the groups of `merging` (as the
+    /// blades see the far wake: [`crate::wake::lattice::WakeLattice::trailed`]), for a model
+    /// whose points lie in the rows kept single: the relaxed wake's far wake costs a
+    /// fraction of its filaments. The default ignores `merging` (the exact sums).
+    fn velocities_merged(&self, wake: &WakeLattice, points: &[DVec3], merging: Merging) -> Vec<DVec3> {
+        let _ = merging;
+        self.velocities(wake, points)
+    }
 }
 
 /// [`InducedField::sampler`] at every point of `points`: the direct way to
@@ -191,6 +202,14 @@ pub trait WakeModel: Send {
     fn rotor(&self) -> Option<RotorWake<'_>> {
         None
     }
+    /// Whether a wake iterated to a fixed point is there within `tolerance` (the run's
+    /// relative thrust tolerance): a semi-empirical shape's laid `C_T`
+    /// ([`fixed_point_distance`] below `tolerance`), the relaxed wake's nodes
+    /// ([`NODE_TOLERANCE`]); true for a wake that iterates nothing.
+    fn settled(&self, tolerance: f64) -> bool {
+        let _ = tolerance;
+        true
+    }
 }
 
 /// What a rotor's wake model tracks beside the lattice, for the results.
@@ -203,6 +222,9 @@ pub struct RotorWake<'a> {
     /// (the start estimate, then one per revolution); empty where the shape does not
     /// depend on the thrust.
     pub shape_thrust_coefficients: &'a [f64],
+    /// The relaxed wake's RMS node move per relaxation over `R`, oldest first; empty for
+    /// every other wake.
+    pub relaxation_changes: &'a [f64],
 }
 
 impl dyn WakeModel + '_ {
@@ -214,6 +236,11 @@ impl dyn WakeModel + '_ {
     /// [`RotorWake::shape_thrust_coefficients`]; empty for a wake without a shape.
     pub fn shape_thrust_coefficients(&self) -> &[f64] {
         self.rotor().map_or(&[], |r| r.shape_thrust_coefficients)
+    }
+
+    /// [`RotorWake::relaxation_changes`]; empty for a wake that is not relaxed.
+    pub fn relaxation_changes(&self) -> &[f64] {
+        self.rotor().map_or(&[], |r| r.relaxation_changes)
     }
 }
 

@@ -1,0 +1,472 @@
+//! The relaxed free wake ([`RelaxedWake`]): a rotor's force-free wake in hover or axial
+//! flight found as the fixed point of its geometry in the blade's frame, by relaxation, not
+//! by marching it from rest; with the trailed vorticity rolled up into a tip vortex and a
+//! root vortex beyond a short near wake.
+//!
+//! ## What is solved
+//!
+//! In steady hover or axial flight the wake is steady in the blade's frame: the node that
+//! left span node `k` `a` steps ago sits, in the frame the blade had when it released it,
+//! at `x_k(a)`, the same for every row. Its inertial velocity is the freestream plus what
+//! every filament induces there, `V(x)`, so the geometry obeys `dx_k/dζ = V(x_k)/Ω` along
+//! the wake age `ζ = Ω t` from the trailing edge, `x_k(0)`. (The frame of release is
+//! inertial for that node: it is the blade's frame frozen at one instant.) This is the
+//! hover case of the free-vortex methods' wake equation
+//! `∂r/∂ψ + ∂r/∂ζ = V(r)/Ω`, whose `∂/∂ψ` vanishes in a steady state; Bagai & Leishman's
+//! pseudo-implicit relaxation (PIR; "Rotor free-wake modeling using a pseudo-implicit
+//! relaxation algorithm", J. Aircraft 32(6), 1995) solves it as a fixed point in the blade's
+//! frame. Here, every relaxation:
+//!
+//! 1. the velocity is evaluated at every distinct node of the wake as it stands
+//!    (`V_old`, the tree code of the system's field: all blades, bound vortices and
+//!    rings, every row);
+//! 2. the new geometry is integrated from the trailing edge with it, trapezoidally in age,
+//!    `y(a+1) = y(a) + Δt (V_old(a) + V_old(a+1))/2` (the PIR's steady form; the first
+//!    step takes `V_old(1)` at both ends);
+//! 3. it is rolled up (below), and the table moves toward it by the relaxation factor
+//!    `ω`: `x ← x + ω (x_new − x)` ([`RELAXATION`]);
+//! 4. the convergence is the RMS of the nodes' moves over the free nodes, over `R`
+//!    ([`RelaxedWake::changes`]).
+//!
+//! Every revolution the geometry is relaxed [`INNER_ITERATIONS`] times with the loads held;
+//! between two such updates the blades run a revolution on the wake as it stands, a rigid wake laid by age from the table ([`WakeShape::Table`]), so
+//! the lifting lines use their influence kernels, rebuilt once per relaxation.
+//!
+//! Rows older than the free length (`free_rows`) are not relaxed: each node drifts on with
+//! the axial part of the velocity of the oldest free one (as the time-marched free wake's
+//! frozen far wake), so the far wake stays a source at little cost.
+//!
+//! ## The near wake and the rolled-up far wake
+//!
+//! Up to the near-wake age ([`super::ROLL_UP_AGE`], 20°: the University of Maryland
+//! Free-Wake code's trailed near wake, M. Bhagwat 1998, `blade.f`, `dpn`) every trailed
+//! filament is a node of its own; over that age the outboard trailed vorticity (the nodes
+//! outboard of the split, [`super::LandgrebeRotor::peak_section`]) rolls up into the tip
+//! vortex and the inboard into the root vortex: at age `a` each side's nodes sit at
+//! `c + (1 − a/a_nw)(y − c)`, `c` the side's centroid of trailed vorticity (the nodes'
+//! integrated places weighted by their trailed circulation of the side's sign: Betz's
+//! roll-up centroid), so at `a_nw` a side is one point, and beyond it moves with the
+//! velocity at that point. A far-wake row is then a one-panel ladder: the tip vortex of
+//! strength `Γ` at the split section, the root vortex of `−Γ`, and the shed vorticity of
+//! the split section as the rung between them (the other sections' shed filaments have
+//! no length): Helmholtz's laws hold, and a far-wake row costs three filaments
+//! (`Segments::compacted`), not `2n + 1`. The same lattice, every node kept, carries it,
+//! so the blades' kernels, the wake view and the results read it as any other wake.
+//!
+//! ## Where it starts
+//!
+//! From Landgrebe's shape ([`super::SemiEmpiricalShape::landgrebe`]) at the start
+//! estimate's `C_T`, rolled up as above; the first relaxation comes after one revolution on
+//! it (so every row carries circulation the blade has shed, [`super::helix`]'s renewal).
+
+use super::helix::{blade_frame, renew_start_rows, WakeTable};
+use super::momentum::MomentumInflow;
+use super::semi_empirical::{LandgrebeRotor, SemiEmpirical, ROLL_UP_AGE};
+use super::{InducedField, Release, RigidWake, RotorWake, WakeModel, WakeShape};
+use crate::wake::lattice::{trailed_strength, Merging, WakeLattice};
+use glam::DVec3;
+use std::ops::Range;
+use std::sync::Arc;
+
+/// The relaxation factor `ω` of every relaxation: the table moves half way to the geometry
+/// integrated in the wake as it stood. Bagai & Leishman (1995) relax their PIR iterations
+/// with factors of about 0.5; smaller ones converge more slowly, larger ones let the
+/// far wake's long-wave modes grow.
+pub const RELAXATION: f64 = 0.5;
+
+/// The inboard trailed vorticity's bands ([`bands`]), each rolled into one free vortex.
+/// One band (a single root vortex of `−Γ`, the issue's one-panel ladder) ran away on
+/// `bo105-hover` after its geometry-only iterations had converged: the loads' first update
+/// sent the RMS node move from 1e-2 to 0.2–0.5 `R` (the tip vortex pushed up into the next
+/// blade); with four bands and [`INNER_ITERATIONS`] it settled (README, *The relaxed free
+/// wake*). Eight bands converged too, more slowly.
+pub const ROOT_BANDS: usize = 4;
+
+/// Relaxations of the geometry per update of the loads (each with the velocities of the
+/// wake as the last one left it, the loads held): the geometry-only iteration contracts by
+/// about half per relaxation, so the loads meet a wake near its fixed point for them. With
+/// one per update the coupled iteration ran away on `bo105-hover`; with four it settled to
+/// 7e-3 `R` in six revolutions, with eight to 3e-4 `R`.
+pub const INNER_ITERATIONS: usize = 8;
+
+/// The RMS move of the free nodes per relaxation, over `R`, below which the relaxed wake
+/// counts as converged: `1e-4`, the free-wake issue's criterion (Bagai & Leishman's
+/// convergence is the RMS change of the nodes between iterations).
+pub const NODE_TOLERANCE: f64 = 1e-4;
+
+/// A rotor's free wake in hover or axial flight, relaxed to its fixed point in the blade's
+/// frame (the module docs).
+#[derive(Clone, Debug)]
+pub struct RelaxedWake {
+    /// Freestream (m/s), inertial frame (along the spin axis: axial flight).
+    pub freestream: DVec3,
+    /// Unit thrust vector.
+    pub axis: DVec3,
+    /// Rotor speed about `+z` (rad/s).
+    pub spin: f64,
+    /// The momentum inflow of the rotor's thrust: for the start shape and the results.
+    pub momentum: MomentumInflow,
+    /// The rotor as the start shape and the roll-up see it (the split at its peak section).
+    pub rotor: LandgrebeRotor,
+    /// Rows (youngest first) whose nodes are relaxed; older ones drift.
+    pub free_rows: usize,
+    /// The inboard bands of trailed vorticity, each rolled into one vortex ([`bands`]).
+    pub root_bands: usize,
+    /// The geometry, once the first relaxation built it; before, the start shape.
+    table: Option<Arc<WakeTable>>,
+    /// The `C_T` the start shape was laid with.
+    start_ct: f64,
+    epoch: u64,
+    turns: Vec<(f64, f64)>,
+    /// Rows shed so far.
+    shed: usize,
+    /// Steps since the last relaxation (or the start).
+    since: usize,
+    /// Set when a revolution closed: the next release renews the rows older than the run.
+    renew: bool,
+    /// The RMS move of the free nodes over `R`, one per relaxation.
+    changes: Vec<f64>,
+}
+
+impl RelaxedWake {
+    /// A relaxed wake for `rotor`, its first `free_rows` rows relaxed, starting from
+    /// Landgrebe's shape at the start estimate of `momentum`.
+    pub fn new(
+        freestream: DVec3,
+        axis: DVec3,
+        spin: f64,
+        momentum: MomentumInflow,
+        rotor: LandgrebeRotor,
+        free_rows: usize,
+    ) -> Self {
+        let start_ct = momentum.thrust / (momentum.rho * momentum.area * rotor.tip_speed * rotor.tip_speed);
+        Self {
+            freestream,
+            axis,
+            spin,
+            momentum,
+            rotor,
+            free_rows: free_rows.max(1),
+            root_bands: ROOT_BANDS,
+            table: None,
+            start_ct,
+            epoch: 0,
+            turns: Vec::new(),
+            shed: 0,
+            since: 0,
+            renew: false,
+            changes: Vec::new(),
+        }
+    }
+
+    /// The RMS move of the free nodes over `R` of every relaxation so far.
+    pub fn changes(&self) -> &[f64] {
+        &self.changes
+    }
+
+    /// Steps between two updates of the geometry: one revolution (one blade passage, the
+    /// period of a hovering rotor's loads, let the loads' transients after each update
+    /// feed the next: on `bo105-hover` the split section's circulation reached 25 m²/s,
+    /// against 3.5, within five updates).
+    fn interval(&self) -> usize {
+        self.momentum.window.max(1)
+    }
+
+    /// Rows of the near wake, over which a side rolls up: [`ROLL_UP_AGE`] in steps of `dt`.
+    fn near_rows(&self, dt: f64) -> usize {
+        ((ROLL_UP_AGE / (self.spin.abs() * dt)).round() as usize).max(1)
+    }
+
+    /// The bands of span nodes that each roll up into one vortex ([`bands`]).
+    fn bands(&self, nodes: usize) -> Vec<Range<usize>> {
+        bands(nodes, self.rotor.peak_section, self.root_bands)
+    }
+
+    /// The start geometry as a table of `ages + 1` rows: the near wake
+    /// ([`near_wake_rows`]), then each band's vortex on Landgrebe's shape at the start
+    /// `C_T` (the tip vortex for the tip band, the sheet's filament from the band's node
+    /// nearest its centroid for the others), moved to start where the near wake ends.
+    fn start_table(&self, te: &[DVec3], ages: usize, dt: f64, gammas: &[&[f64]]) -> WakeTable {
+        let (sf, cf) = blade_frame(te);
+        let te: Vec<DVec3> = te.iter().map(|&p| turn(p, (-sf, cf))).collect();
+        let te = te.as_slice();
+        let n = te.len();
+        let bands = self.bands(n);
+        let near = self.near_rows(dt).min(ages);
+        let (mut rows, ends) = near_wake_rows(te, gammas, &bands, near, self.near_velocity() * dt);
+        let shape = SemiEmpirical::Landgrebe.shape(self.start_ct, &self.rotor, self.axis);
+        let mut laid = vec![DVec3::ZERO; n];
+        let lay = |a: usize, out: &mut [DVec3]| {
+            let age = a as f64 * dt;
+            shape.lay(te, (0.0, 1.0), self.spin.abs() * age, self.freestream * age, out);
+        };
+        // Each band follows the node of its band nearest its centroid (the tip band the tip).
+        let nodes: Vec<usize> = bands
+            .iter()
+            .zip(&ends)
+            .enumerate()
+            .map(|(b, (band, end))| {
+                if b + 1 == bands.len() {
+                    n - 1
+                } else {
+                    let r = libm::hypot(end.x, end.y);
+                    band.clone()
+                        .min_by(|&x, &y| {
+                            (libm::hypot(te[x].x, te[x].y) - r)
+                                .abs()
+                                .total_cmp(&(libm::hypot(te[y].x, te[y].y) - r).abs())
+                        })
+                        .unwrap_or(band.start)
+                }
+            })
+            .collect();
+        lay(near, &mut laid);
+        let offset: Vec<DVec3> = nodes.iter().zip(&ends).map(|(&k, e)| *e - laid[k]).collect();
+        for a in near + 1..=ages {
+            lay(a, &mut laid);
+            let points: Vec<DVec3> = nodes.iter().zip(&offset).map(|(&k, o)| laid[k] + *o).collect();
+            rows.push(band_row(n, &bands, &points));
+        }
+        let drift = self.freestream * dt;
+        WakeTable { rows, drift: vec![drift; n] }
+    }
+
+    /// The near wake's velocity in the frame of release: the freestream and the momentum
+    /// inflow's descent.
+    fn near_velocity(&self) -> DVec3 {
+        self.freestream - self.axis * self.momentum.inflow
+    }
+
+    /// One relaxation of the geometry (the module docs) with the system's `field`, the
+    /// lattice's rows carrying their circulation, the blade at the trailing edge `te`.
+    fn relax(&mut self, lattice: &WakeLattice, te: &[DVec3], dt: f64, field: &dyn InducedField) {
+        let rows = lattice.rows.len();
+        let n = te.len();
+        let Some(old) = self.table.clone() else {
+            return;
+        };
+        if rows < 2 || n < 2 {
+            return;
+        }
+        let gammas: Vec<&[f64]> = lattice.rows.iter().map(|r| r.gamma.as_slice()).collect();
+        self.cache_turns(rows + 1, dt);
+        // The table's frame: the trailing edge's tip on +x.
+        let (sf, cf) = blade_frame(te);
+        let te_table: Vec<DVec3> = te.iter().map(|&p| turn(p, (-sf, cf))).collect();
+        // The wake as the blade at `te` sees it: row i is i + 1 steps old and turned back
+        // as many steps.
+        let mut now = lattice.clone();
+        for (i, row) in now.rows.iter_mut().enumerate() {
+            let (s, c) = self.turns[i + 1];
+            let (s, c) = (s * cf + c * sf, c * cf - s * sf);
+            for (k, p) in row.pos.iter_mut().enumerate() {
+                *p = turn(old.at(i + 1, k), (s, c));
+            }
+        }
+        let near = self.near_rows(dt).min(rows - 1);
+        let free = self.free_rows.clamp(near + 1, rows);
+        let bands = self.bands(n);
+        let nb = bands.len();
+        // The free nodes: each band's vortex from the end of the near wake on.
+        let mut points = Vec::with_capacity(nb * (free - near + 1));
+        for a in near..=free {
+            let row = &now.rows[a - 1].pos;
+            points.extend(bands.iter().map(|band| row[band.start]));
+        }
+        // The rows older than the free ones merged as the blades see the far wake (groups
+        // of at most 20° of azimuth: README, the merged polygon's study).
+        let merged = ((20f64.to_radians() / (self.spin.abs() * dt)).round() as usize).max(1);
+        let induced = field.velocities_merged(&now, &points, Merging { fine: free + 1, max: merged });
+        // Each free node's velocity back in the frame of its release.
+        let velocity = |a: usize, b: usize| {
+            let (s, c) = self.turns[a];
+            let (s, c) = (s * cf + c * sf, c * cf - s * sf);
+            turn(induced[nb * (a - near) + b], (-s, c)) + self.freestream
+        };
+        let (mut y, mut x) = near_wake_rows(&te_table, &gammas, &bands, near, self.near_velocity() * dt);
+        let drift: Vec<DVec3> = (0..nb).map(|b| self.axis * self.axis.dot(velocity(free, b)) * dt).collect();
+        for a in near..rows {
+            for (b, xb) in x.iter_mut().enumerate() {
+                *xb += if a < free { (velocity(a, b) + velocity(a + 1, b)) * (0.5 * dt) } else { drift[b] };
+            }
+            y.push(band_row(n, &bands, &x));
+        }
+        // Relax, and measure the move of the free nodes (each band once per age).
+        let (mut sum, mut count) = (0.0, 0usize);
+        for (a, row) in y.iter_mut().enumerate().skip(1) {
+            for (k, p) in row.iter_mut().enumerate() {
+                let o = old.at(a, k);
+                let moved = (*p - o) * RELAXATION;
+                *p = o + moved;
+                if (near..=free).contains(&a) && bands.iter().any(|band| band.start == k) {
+                    sum += moved.length_squared();
+                    count += 1;
+                }
+            }
+        }
+        self.changes.push(libm::sqrt(sum / count.max(1) as f64) / self.rotor.radius);
+        let drift = (0..n).map(|k| drift[band_of(&bands, k)]).collect();
+        self.table = Some(Arc::new(WakeTable { rows: y, drift }));
+        self.epoch += 1;
+    }
+
+    /// `(sin, cos)` of the turn back by `i` steps for `i < count`.
+    fn cache_turns(&mut self, count: usize, dt: f64) {
+        while self.turns.len() < count {
+            let angle = -self.spin * (self.turns.len() as f64 * dt);
+            self.turns.push((libm::sin(angle), libm::cos(angle)));
+        }
+    }
+}
+
+/// `p` turned by `(s, c)` (sine and cosine) about `z`.
+fn turn(p: DVec3, (s, c): (f64, f64)) -> DVec3 {
+    DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z)
+}
+
+/// The bands of span nodes (`0..nodes`) that each roll up into one vortex: the tip band,
+/// the nodes outboard of the section `peak` (whose trailed vorticity Landgrebe's tip vortex
+/// carries), last; before it the nodes `0..=peak` in `root_bands` bands of as equal counts
+/// as may be (at least one node each), root first.
+pub fn bands(nodes: usize, peak: usize, root_bands: usize) -> Vec<Range<usize>> {
+    let split = peak.min(nodes.saturating_sub(2));
+    let inboard = split + 1;
+    let count = root_bands.clamp(1, inboard);
+    let mut out: Vec<Range<usize>> = (0..count).map(|b| b * inboard / count..(b + 1) * inboard / count).collect();
+    out.push(inboard..nodes);
+    out
+}
+
+/// The band of node `k`.
+fn band_of(bands: &[Range<usize>], k: usize) -> usize {
+    bands.iter().position(|b| b.contains(&k)).unwrap_or(bands.len() - 1)
+}
+
+/// A far-wake row: every node of band `b` at `points[b]`.
+fn band_row(n: usize, bands: &[Range<usize>], points: &[DVec3]) -> Vec<DVec3> {
+    (0..n).map(|k| points[band_of(bands, k)]).collect()
+}
+
+/// The near wake: rows of ages `0..=near` (row 0 the trailing edge `te`), each node carried
+/// from the trailing edge by `step` per age step and rolled up into its band's centroid of
+/// trailed vorticity, linearly in age, so that at `near` each band is one point; returns
+/// the rows and the bands' points at `near`.
+///
+/// A band's centroid is that of its nodes carried `near` steps, weighted by the trailed
+/// circulation of the row of age `near` (`gammas[near − 1]`, ring strengths) of the band's
+/// sign — the tip band's that of its summed trailed circulation's, likewise each inboard
+/// band's — (Betz's centroid of the trailed vorticity; a band with no weight takes its
+/// middle node). The near wake is laid, not free: left free, the trailed filaments of the
+/// blade's spanwise spikes (a lifting line's answer to another blade's tip vortex passing
+/// within a chord) induced 50–130 m/s on their neighbours a few degrees behind the blade,
+/// and the relaxation ran away within five iterations on `bo105-hover`.
+pub fn near_wake_rows(
+    te: &[DVec3],
+    gammas: &[&[f64]],
+    bands: &[Range<usize>],
+    near: usize,
+    step: DVec3,
+) -> (Vec<Vec<DVec3>>, Vec<DVec3>) {
+    let n = te.len();
+    let carried = |k: usize, a: usize| te[k] + step * a as f64;
+    let g = gammas[near.saturating_sub(1).min(gammas.len() - 1)];
+    let ends: Vec<DVec3> = bands
+        .iter()
+        .map(|band| {
+            let total: f64 = band.clone().map(|k| trailed_strength(g, k)).sum();
+            let sign = if total < 0.0 { -1.0 } else { 1.0 };
+            let (mut c, mut w) = (DVec3::ZERO, 0.0);
+            for k in band.clone() {
+                let wk = (sign * trailed_strength(g, k)).max(0.0);
+                c += carried(k, near) * wk;
+                w += wk;
+            }
+            if w > 0.0 {
+                c / w
+            } else {
+                carried((band.start + band.end) / 2, near)
+            }
+        })
+        .collect();
+    let mut rows = vec![te.to_vec()];
+    for a in 1..=near {
+        let f = a as f64 / near.max(1) as f64;
+        rows.push(
+            (0..n)
+                .map(|k| {
+                    let c = ends[band_of(bands, k)];
+                    if a == near {
+                        c
+                    } else {
+                        carried(k, a) + (c - carried(k, near)) * f
+                    }
+                })
+                .collect(),
+        );
+    }
+    (rows, ends)
+}
+
+impl WakeModel for RelaxedWake {
+    /// Releases the new row; renews the rows older than the run once a revolution closed;
+    /// relaxes the geometry every [`RELAXATION_PASSAGES`] blade passages from the second
+    /// revolution on; lays every row from the table for the time the solver will pose the
+    /// blade next.
+    fn advance(&mut self, lattice: &mut WakeLattice, release: &Release, field: &dyn InducedField) {
+        lattice.release(release.te, release.gamma, release.max_rows);
+        self.shed += 1;
+        self.since += 1;
+        if std::mem::take(&mut self.renew) {
+            renew_start_rows(lattice, self.shed, self.momentum.window);
+        }
+        if self.table.is_none() {
+            let gammas: Vec<&[f64]> = lattice.rows.iter().map(|r| r.gamma.as_slice()).collect();
+            self.table = Some(Arc::new(self.start_table(release.te, lattice.rows.len(), release.dt, &gammas)));
+            self.epoch += 1;
+        }
+        if self.shed >= self.momentum.window && self.since >= self.interval() {
+            for _ in 0..INNER_ITERATIONS {
+                self.relax(lattice, release.te, release.dt, field);
+            }
+            self.since = 0;
+        }
+        let rigid = self.rigid().expect("a relaxed wake is rigid between relaxations");
+        self.cache_turns(lattice.rows.len(), release.dt);
+        for (i, row) in lattice.rows.iter_mut().enumerate() {
+            rigid.lay_row_turned(release.te, self.turns[i], i + 1, release.dt, &mut row.pos);
+        }
+    }
+
+    fn after_step(&mut self, axial_force: f64) -> Result<(), String> {
+        if self.momentum.push(axial_force) {
+            self.renew = true;
+        }
+        Ok(())
+    }
+
+    fn rotor(&self) -> Option<RotorWake<'_>> {
+        Some(RotorWake { momentum: &self.momentum, shape_thrust_coefficients: &[], relaxation_changes: &self.changes })
+    }
+
+    /// Every relaxation of the last update moved the free nodes by less than
+    /// [`NODE_TOLERANCE`] `R` (RMS): the first of them, the wake's answer to the loads'
+    /// update, is the coupled problem's residual (the later ones, with the loads held, fall
+    /// by about half each and say only that the geometry has found the loads it was given).
+    fn settled(&self, _tolerance: f64) -> bool {
+        self.changes.len() >= INNER_ITERATIONS
+            && self.changes[self.changes.len() - INNER_ITERATIONS..].iter().all(|&c| c < NODE_TOLERANCE)
+    }
+
+    /// The table; before the first step (for the developed start's layout) Landgrebe's
+    /// start shape, which the first step lays again as the rolled-up start table.
+    fn rigid(&self) -> Option<RigidWake> {
+        let (velocity, shape) = match &self.table {
+            Some(t) => (DVec3::ZERO, WakeShape::Table(t.clone())),
+            None => (
+                self.freestream,
+                WakeShape::SemiEmpirical(SemiEmpirical::Landgrebe.shape(self.start_ct, &self.rotor, self.axis)),
+            ),
+        };
+        Some(RigidWake { velocity, spin: self.spin, epoch: self.epoch, shape })
+    }
+}
