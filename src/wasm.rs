@@ -65,9 +65,11 @@ pub fn catalog_json() -> String {
     crate::case::catalog::catalog_json()
 }
 
-/// The built-in cases as JSON `[{"name", "description", "case", "measured"}, ...]`,
+/// The built-in cases as JSON `[{"name", "description", "case", "measured", "measured_data"}, ...]`,
 /// `measured` the preset's measured references `[{"result", "value", "source"}]` (`result`
-/// the path of the result entry each compares with; empty where nothing was measured).
+/// the path of the result entry each compares with; empty where nothing was measured),
+/// `measured_data` the measured sets shipped for it (`case::measured::shipped_for`: the
+/// data files compiled in, read by the one reader of [`parse_measured`]).
 #[wasm_bindgen]
 pub fn presets_json() -> String {
     let list: Vec<serde_json::Value> = presets::presets()
@@ -78,7 +80,10 @@ pub fn presets_json() -> String {
                 .iter()
                 .map(|m| serde_json::json!({ "result": m.result, "value": m.value, "source": m.source }))
                 .collect();
-            serde_json::json!({ "name": p.name, "description": p.description, "case": p.case, "measured": measured })
+            let data = crate::case::measured::shipped_for(p.name);
+            serde_json::json!({
+                "name": p.name, "description": p.description, "case": p.case, "measured": measured, "measured_data": data,
+            })
         })
         .collect();
     serde_json::Value::Array(list).to_string()
@@ -136,6 +141,17 @@ pub fn parse_polar(text: &str) -> String {
             let fit = polar_file::linear_fit(&p.polar_alpha_deg_cl_cd);
             serde_json::json!({ "ok": true, "polar": p, "linear_fit": fit }).to_string()
         }
+        Err(e) => serde_json::json!({ "ok": false, "line": e.line, "message": e.to_string() }).to_string(),
+    }
+}
+
+/// A measured-data file's text (CSV of measured points: `case::measured`) read by the
+/// engine: JSON `{"ok": true, "data": {"abscissa", "x", "columns", "ignored", "source"}}` or
+/// `{"ok": false, "line", "message"}` (the line 1-based, 0 for the whole file).
+#[wasm_bindgen]
+pub fn parse_measured(text: &str) -> String {
+    match crate::case::measured::parse_measured(text) {
+        Ok(d) => serde_json::json!({ "ok": true, "data": d }).to_string(),
         Err(e) => serde_json::json!({ "ok": false, "line": e.line, "message": e.to_string() }).to_string(),
     }
 }

@@ -248,6 +248,14 @@ fn a_sweep_input_is_a_parameter_that_sets_its_field() {
         };
         assert_eq!(got, want, "{}", input.name);
         assert!(catalog().rotor.limits.contains_key(input.field), "{}: no limit for {}", input.name, input.field);
+        // Its unit: the field's, but for the advance ratio (a number without one), and the one its label names.
+        let field_unit = &catalog().rotor.limits[input.field].unit;
+        if p == Parameter::AdvanceRatio {
+            assert_eq!(input.unit, "", "J");
+        } else {
+            assert_eq!(input.unit, *field_unit, "{}", input.name);
+            assert!(input.label.ends_with(&format!("({})", input.unit)), "{}: {}", input.name, input.label);
+        }
     }
 }
 
@@ -338,4 +346,83 @@ fn every_presets_drag_table_is_in_the_catalog_with_its_source() {
         seen += 1;
     }
     assert!(seen >= 2, "the BO-105 and the APC carry drag tables");
+}
+
+/// The SI unit a key's suffix names (`thrust_n` N, `lift_n_per_m` N/m), longest first.
+fn suffix_unit(key: &str) -> Option<&'static str> {
+    const SUFFIXES: [(&str, &str); 13] = [
+        ("_n_per_m", "N/m"),
+        ("_deg_per_m", "deg/m"),
+        ("_m2_s", "m²/s"),
+        ("_kg_m3", "kg/m^3"),
+        ("_m_s", "m/s"),
+        ("_nm", "N·m"),
+        ("_hz", "Hz"),
+        ("_deg", "deg"),
+        ("_m", "m"),
+        ("_n", "N"),
+        ("_w", "W"),
+        ("_s", "s"),
+        ("rpm", "rpm"),
+    ];
+    SUFFIXES.iter().find(|(s, _)| key.ends_with(s)).map(|(_, u)| *u)
+}
+
+/// Every number-valued field of a case (a harmonic list's entries as `[]`), with its value.
+fn number_fields(v: &Value, prefix: &str, out: &mut Vec<(String, Value)>) {
+    let Value::Object(m) = v else { return };
+    for (k, x) in m {
+        let path = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+        match x {
+            Value::Number(_) => out.push((path, x.clone())),
+            Value::Array(a) if a.iter().all(Value::is_object) => {
+                for e in a {
+                    number_fields(e, &format!("{path}[]"), out);
+                }
+            }
+            Value::Array(_) => out.push((path, x.clone())),
+            Value::Object(_) => number_fields(x, &path, out),
+            _ => {}
+        }
+    }
+}
+
+#[test]
+fn every_dimensional_field_and_result_has_its_si_unit_in_the_catalog() {
+    let c = catalog();
+    let mut fields = Vec::new();
+    for p in ullt::case::presets::presets() {
+        number_fields(&serde_json::to_value(&p.case).unwrap(), "", &mut fields);
+    }
+    number_fields(&rotor_base(), "", &mut fields);
+    number_fields(&wing_base(), "", &mut fields);
+    let mut checked = 0;
+    for (path, _) in &fields {
+        let key = path.rsplit('.').next().unwrap();
+        let Some(u) = suffix_unit(key) else { continue };
+        let entry = c.units.fields.get(path.as_str());
+        if u == "deg" && entry.is_none() {
+            continue; // an angle: the same in every unit system
+        }
+        let entry = entry.unwrap_or_else(|| panic!("{path} ({u}) has no unit in the catalog"));
+        assert_eq!(*entry.last().unwrap(), u, "{path}: the catalog's unit against its name's");
+        checked += 1;
+    }
+    assert!(checked >= 15, "{checked} dimensional fields");
+    for (path, units) in &c.units.fields {
+        for kind in [&c.rotor, &c.wing] {
+            if let Some(l) = kind.limits.get(*path) {
+                assert_eq!(l.unit, units[0], "{path}: the unit of its limit");
+            }
+        }
+        if let Some(u) = suffix_unit(path) {
+            assert_eq!(*units.last().unwrap(), u, "{path}");
+        }
+    }
+    for (key, unit) in &c.units.results {
+        assert_eq!(suffix_unit(key), Some(*unit), "result key {key}");
+    }
+    let v: Value = serde_json::from_str(&catalog_json()).unwrap();
+    assert_eq!(v["units"]["fields"]["rotor.chord_table_m"], json!(["m", "m"]));
+    assert_eq!(v["units"]["results"]["torque_nm"], "N·m");
 }

@@ -49,6 +49,66 @@ pub struct Catalog {
     /// source, so the page can say where a case's table comes from (a case whose table is
     /// row for row one of these).
     pub drag_tables: Vec<DragTableEntry>,
+    /// The SI unit of each dimensional quantity a case or a result holds, so the page can
+    /// show it in another system (`web/js/units.js`) without naming an SI unit of its own.
+    pub units: UnitsEntry,
+}
+
+/// SI units, by case field and by result key.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct UnitsEntry {
+    /// By field path (a harmonic list's entries as `[]`); a table field has one unit per
+    /// column (`""` for a number without one: r/R, c/R).
+    pub fields: BTreeMap<&'static str, Vec<&'static str>>,
+    /// By the key of a result's number or list (a model's entry, its `mean_last_rev`,
+    /// `harmonics`, `span_mean_last_rev`), the same key wherever it appears.
+    pub results: BTreeMap<&'static str, &'static str>,
+}
+
+/// The units of [`UnitsEntry`]: those of the limits where a field has one (`tests/catalog.rs`
+/// checks both, and that every key's unit suffix says the same).
+fn units() -> UnitsEntry {
+    let one = |u: &'static str| vec![u];
+    let fields = BTreeMap::from([
+        ("rotor.radius_m", one("m")),
+        ("rotor.root_cutout_m", one("m")),
+        ("rotor.chord_m", one("m")),
+        ("rotor.chord_table_m", vec!["m", "m"]),
+        ("rotor.twist_deg_per_m", one("deg/m")),
+        ("rotor.twist_zero_station_m", one("m")),
+        ("rotor.twist_table_deg", vec!["m", "deg"]),
+        ("rotor.geometry_table", vec!["", "", "deg"]),
+        ("operation.rpm", one("rpm")),
+        ("operation.axial_speed_m_s", one("m/s")),
+        ("operation.air_density_kg_m3", one("kg/m^3")),
+        ("operation.speed_of_sound_m_s", one("m/s")),
+        ("operation.freestream_m_s", one("m/s")),
+        ("motion.flap[].tip_amplitude_m", one("m")),
+        ("motion.heave[].amplitude_m", one("m")),
+        ("motion.heave[].frequency_hz", one("Hz")),
+        ("motion.pitch[].frequency_hz", one("Hz")),
+        ("solver.kinematic_viscosity_m2_s", one("m²/s")),
+        ("solver.time_step_s", one("s")),
+        ("wing.span_m", one("m")),
+        ("wing.root_chord_m", one("m")),
+        ("wing.chord_table_m", vec!["m", "m"]),
+    ]);
+    let results = BTreeMap::from([
+        ("time_s", "s"),
+        ("thrust_n", "N"),
+        ("torque_nm", "N·m"),
+        ("power_w", "W"),
+        ("lift_n", "N"),
+        ("thrust_amplitude_n", "N"),
+        ("r_m", "m"),
+        ("y_m", "m"),
+        ("circulation_m2_s", "m²/s"),
+        ("lift_n_per_m", "N/m"),
+        ("induced_angle_deg", "deg"),
+        ("induced_inflow_m_s", "m/s"),
+        ("wake_inflow_m_s", "m/s"),
+    ]);
+    UnitsEntry { fields, results }
 }
 
 /// A drag table of the presets and where it comes from.
@@ -183,6 +243,8 @@ pub struct SweepInput {
     pub short: &'static str,
     /// The label people read, with the unit.
     pub label: &'static str,
+    /// The SI unit of the value varied (`""` for the advance ratio, a number without one).
+    pub unit: &'static str,
 }
 
 /// The catalog.
@@ -210,6 +272,7 @@ pub fn catalog() -> Catalog {
         wing: KindEntry { defaults: wing_defaults(), limits: wing_limits() },
         sweep: sweep_inputs(),
         drag_tables: drag_tables(),
+        units: units(),
     }
 }
 
@@ -423,26 +486,30 @@ fn sweep_inputs() -> Vec<SweepInput> {
     SWEEP_PARAMETERS
         .iter()
         .map(|p| {
-            let (field, short, label) = match p {
+            let (field, short, label, unit) = match p {
                 Parameter::CollectiveDeg => {
-                    ("operation.collective_deg", "θ", "Collective θ at the zero-twist station (deg)")
+                    ("operation.collective_deg", "θ", "Collective θ at the zero-twist station (deg)", "deg")
                 }
                 Parameter::Collective075rDeg => {
-                    ("operation.collective_075r_deg", "θ₀.₇₅", "Collective θ₀.₇₅ at 0.75 R (deg)")
+                    ("operation.collective_075r_deg", "θ₀.₇₅", "Collective θ₀.₇₅ at 0.75 R (deg)", "deg")
                 }
-                Parameter::Rpm => ("operation.rpm", "rpm", "Rotor speed (rpm)"),
-                Parameter::AxialSpeed => ("operation.axial_speed_m_s", "V∞", "Axial speed V∞ (m/s)"),
-                Parameter::AdvanceRatio => ("operation.axial_speed_m_s", "J", "Advance ratio J = V∞/(nD)"),
+                Parameter::Rpm => ("operation.rpm", "rpm", "Rotor speed (rpm)", "rpm"),
+                Parameter::AxialSpeed => ("operation.axial_speed_m_s", "V∞", "Axial speed V∞ (m/s)", "m/s"),
+                Parameter::AdvanceRatio => ("operation.axial_speed_m_s", "J", "Advance ratio J = V∞/(nD)", ""),
                 Parameter::PitchAmplitude(_) => {
-                    ("motion.pitch[].amplitude_deg", "pitch amplitude", "Pitch harmonic 1: amplitude (deg)")
+                    ("motion.pitch[].amplitude_deg", "pitch amplitude", "Pitch harmonic 1: amplitude (deg)", "deg")
                 }
-                Parameter::PitchPerRev(_) => ("motion.pitch[].per_rev", "n/rev", "Pitch harmonic 1: frequency (/rev)"),
+                Parameter::PitchPerRev(_) => {
+                    ("motion.pitch[].per_rev", "n/rev", "Pitch harmonic 1: frequency (/rev)", "/rev")
+                }
                 Parameter::FlapAmplitude(_) => {
-                    ("motion.flap[].tip_amplitude_m", "flap amplitude", "Flap harmonic 1: tip amplitude (m)")
+                    ("motion.flap[].tip_amplitude_m", "flap amplitude", "Flap harmonic 1: tip amplitude (m)", "m")
                 }
-                Parameter::FlapPerRev(_) => ("motion.flap[].per_rev", "n/rev", "Flap harmonic 1: frequency (/rev)"),
+                Parameter::FlapPerRev(_) => {
+                    ("motion.flap[].per_rev", "n/rev", "Flap harmonic 1: frequency (/rev)", "/rev")
+                }
             };
-            SweepInput { name: p.name(), field, short, label }
+            SweepInput { name: p.name(), field, short, label, unit }
         })
         .collect()
 }

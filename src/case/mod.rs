@@ -8,6 +8,7 @@
 //! driver (`driver`) turns a case into engine inputs.
 
 pub mod catalog;
+pub mod measured;
 pub mod polar_file;
 pub mod polars;
 pub mod presets;
