@@ -18,6 +18,8 @@
 //   js/stale.js   results marked out of date the moment the form leaves the case they ran
 //   js/numbers.js   how a number is shown: significant figures by quantity, one function
 //   js/eta.js   time left from the cost model's work curve and the progress (no DOM)
+//   js/units.js   SI or US customary units, chosen once, for what people read and type (the case stays SI)
+//   js/measured.js   measured points (a CSV read by the engine, or a preset's shipped set) on the plots
 import { CaseForm, normalizePath } from "./js/case-form.js";
 import { decodeCaseHash, isShareHash } from "./js/share.js";
 import { modelLabel, models, setCatalog } from "./js/catalog.js";
@@ -42,6 +44,8 @@ import { sweepSpecFromHash } from "./js/sweep.js";
 import { carryCollective } from "./js/collective.js";
 import { StaleMarks, caseChanges } from "./js/stale.js";
 import { formatQuantity } from "./js/numbers.js";
+import { UNIT_SYSTEMS, setUnitSystem, unitSystem } from "./js/units.js";
+import { MeasuredPanel } from "./js/measured.js";
 
 /** The wasm engine's JS glue; the workers import it too. */
 const ENGINE_URL = new URL("./pkg/ullt.js", import.meta.url).href;
@@ -162,8 +166,50 @@ sweepPanel.onStart = () => staleMarks.update();
 casePanel.onLoad = (c) => {
   sweepPanel.caseLoaded(c);
   polarInput.caseLoaded(c);
+  measuredPanel.caseLoaded(c);
 };
+// Measured points on the plots: the sweep plots and, with a run, the spanwise plots.
+const measuredPanel = new MeasuredPanel({ state, onChange: redrawMeasured });
+LinePlot.measuredLabel = (key) => measuredPanel.label(key);
+sweepPanel.measured = () => measuredPanel.sets();
+runPlots.setMeasured([]);
+state.measured = measuredPanel;
+
+/** The measured sets changed: every plot that draws them again. */
+function redrawMeasured() {
+  runPlots.setMeasured(measuredPanel.sets());
+  sweepPanel.redraw();
+  const run = state.run;
+  if (run && !run.active) {
+    runPlots.configure(run.kind, run.models);
+    runPlots.drawHistories(run);
+    runPlots.drawSpan(run);
+  }
+}
+
+/**
+ * The unit system changed (the Units menu): the form again from its case (the SI values
+ * kept exactly), and every plot, the summary and the sweep in the new units.
+ */
+function unitsChanged() {
+  const form = state.form;
+  if (form?.kind) {
+    const { caseObj } = form.readCase();
+    form.kind = null; // rebuilt with the new units
+    form.setCase(caseObj);
+    casePanel.scheduleValidate();
+  }
+  sweepPanel.redraw();
+  const run = state.run;
+  if (run) {
+    runPlots.configure(run.kind, run.models);
+    runPlots.drawHistories(run);
+    runPlots.drawSpan(run);
+    renderSummary(run, runPlots.pinned, measuredFor(run.caseObj));
+  }
+}
 state.sweep = () => sweepPanel.sweep ?? null;
+state.sweepPanel = sweepPanel;
 
 /** Opens a sweep link: loads its case and runs its sweep (not the single run). */
 async function openSweepLink(hash) {
@@ -332,6 +378,14 @@ async function boot() {
   }
   // The models, defaults and limits the form, plots and sweep panel are built from.
   setCatalog(JSON.parse(state.engine.catalog_json()));
+  $("#units-select").replaceChildren(...UNIT_SYSTEMS.map((u) => new Option(u.label, u.id)));
+  $("#units-select").value = unitSystem();
+  $("#units-select").addEventListener("change", (e) => {
+    setUnitSystem(e.target.value);
+    document.body.dataset.units = unitSystem();
+    unitsChanged();
+  });
+  document.body.dataset.units = unitSystem();
   $("#engine-version").textContent = state.engine.engine_version();
   // Each model's method in About, in the engine's words (its catalog).
   $("#about-models").replaceChildren(...models().map((m) => {

@@ -9,8 +9,11 @@
 // engine applies its default), and fields the form does not know are carried through from
 // the loaded case untouched.
 //
-// Units: the case's own units are shown next to each control. Axial/freestream speed
-// can be typed in knots; the value kept is always m/s, converted once here.
+// Units: each control shows its quantity in the unit system chosen (units.js, from the
+// engine's SI unit of the field: catalog.js `fieldUnits`); a speed can be typed in knots
+// and the rotor speed in rad/s too. The value kept is always the case's SI value: a number
+// typed in another unit is converted once (`fromTyped`: the double nearest to the exact
+// product), and a value shown converted keeps its SI double until someone types there.
 //
 // The layout (which fields, in which groups) is case-layout.js, built from the engine's
 // catalog; each field kind's control is form-fields.js. This file is the form itself:
@@ -23,12 +26,21 @@
 // own: a 0 the loaded case holds there stays (the engine writes the polynomial's unused
 // terms as 0, so a case reads back the same), any other value is left out.
 
-import { KNOT_M_S, layoutFor } from "./case-layout.js";
+import { layoutFor } from "./case-layout.js";
+import { fieldUnits } from "./catalog.js";
 import { formatQuantity } from "./numbers.js";
+import { fromTyped, shownUnit, shownUnitText, toUnit, unitChoices, unitText } from "./units.js";
 import { FIELD_KINDS, deletePath, el, errorText, fieldMessage, formatConverted, getPath, idFor, normalizePath, parseNumber, readNumber, setPath, showNumber } from "./form-fields.js";
 
 export { KNOT_M_S } from "./case-layout.js";
 export { displayNumber, errorText, fieldMessage, normalizePath, parseNumber } from "./form-fields.js";
+
+/** A table's unit text ("r (m), c (m)") with each column's SI unit in the unit shown ("r (ft), c (ft)"). */
+function tableUnitText(text, siUnits) {
+  let t = String(text ?? "");
+  for (const u of new Set(siUnits)) if (u && shownUnit(u) !== u) t = t.replaceAll(`(${u})`, `(${shownUnitText(u)})`);
+  return t;
+}
 
 // ---------- the form ----------
 
@@ -321,18 +333,27 @@ export class CaseForm {
     const label = el("label", { for: id, text: item.label, title: item.range });
     const control = el("div", { className: "control" });
     const errEl = el("div", { className: "field-error", id: id + "-error", "aria-live": "polite" });
-    const f = { path: item.path, item, inChoice, row, exact: undefined, clientError: "", engineError: "", isActive: () => true, unitSelect: null };
+    // The engine's SI unit(s) of the field; a table's per column.
+    const siUnits = fieldUnits(item.path);
+    if (siUnits) item = { ...item, si: siUnits };
+    const isNumber = item.kind === "number" || item.kind === "int";
+    const si = isNumber && siUnits?.length === 1 ? siUnits[0] : null;
+    const f = { path: item.path, item, inChoice, row, exact: undefined, clientError: "", engineError: "", isActive: () => true, unitSelect: null, si };
+    // The speeds people also type in other units (kn, rad/s): a menu; any other field shows the system's unit.
+    f.choices = si ? (item.derived ? unitChoices(si) : [shownUnit(si)]) : [];
+    f.unitId = () => (f.unitSelect ? f.unitSelect.value : si ? shownUnit(si) : null);
     const input = kind.make(item, id, () => this.onChange());
     input.setAttribute("aria-describedby", errEl.id);
     control.append(input);
 
     // Units: fixed text, or a select for quantities people type in several units.
-    if (item.units) {
+    const unitShown = si ? shownUnitText(si) : item.kind === "table" && siUnits ? tableUnitText(item.unit, siUnits) : item.unit;
+    if (f.choices.length > 1) {
       f.unitSelect = el("select", { "aria-label": item.label + " unit", id: id + "-unit" });
-      for (const u of item.units) f.unitSelect.append(el("option", { value: u.id, text: u.id }));
+      for (const u of f.choices) f.unitSelect.append(el("option", { value: u, text: unitText(u) }));
       control.append(el("span", { className: "unit" }, [f.unitSelect]));
-    } else if (item.unit !== undefined && item.unit !== null && item.unit !== "") {
-      control.append(el("span", { className: "unit", text: item.unit }));
+    } else if (unitShown !== undefined && unitShown !== null && unitShown !== "") {
+      control.append(el("span", { className: "unit", text: unitShown }));
     }
     const hintEl = el("div", { className: "hint", text: item.hint ?? "" });
     row.append(label, control, hintEl, errEl);
@@ -360,29 +381,17 @@ export class CaseForm {
     return row;
   }
 
-  /** The unit factor of a number field: the case's unit per unit shown. */
-  unitFactor(f) {
-    return f.unitSelect ? f.item.units.find((u) => u.id === f.unitSelect.value).factor : 1;
-  }
-
-  /** Numbers: the exact value (case units) changes only when the person types. */
+  /** Numbers: the exact value (SI, the case's) changes only when the person types, converted once from the unit shown. */
   followNumber(f, input) {
     input.addEventListener("input", () => {
-      const v = parseNumber(input.value);
-      f.exact = v === null ? undefined : v * this.unitFactor(f);
+      const v = f.si ? fromTyped(input.value, f.unitId()) : parseNumber(input.value);
+      f.exact = v === null ? undefined : v;
       f.updateDerived();
       this.refreshDerived();
       this.onChange();
     });
     f.unitSelect?.addEventListener("change", () => {
-      if (typeof f.exact === "number") {
-        const factor = this.unitFactor(f);
-        if (factor === 1) showNumber(input, f.exact);
-        else {
-          input.value = formatConverted(f.exact / factor);
-          input.title = `exact value kept in the case: ${f.exact} ${f.item.units[0].id}`;
-        }
-      }
+      if (typeof f.exact === "number") showNumber(input, f.exact, f.unitId(), f.si);
       f.updateDerived();
     });
   }
@@ -394,15 +403,17 @@ export class CaseForm {
     const v = f.exact;
     if (typeof v !== "number") { hintEl.textContent = item.hint ?? ""; return; }
     if (item.derived === "speed") {
-      hintEl.textContent = f.unitSelect.value === "kn" ? `= ${formatConverted(v)} m/s` : `= ${formatConverted(v / KNOT_M_S)} kn`;
+      const own = shownUnit("m/s");
+      const other = f.unitId() === "kn" ? own : "kn";
+      hintEl.textContent = `= ${formatConverted(toUnit(v, other))} ${unitText(other)}`;
     } else if (item.derived === "rpm") {
       const omega = (v * 2 * Math.PI) / 60;
       const R = this.fields.get("rotor.radius_m")?.exact;
       const a = this.fields.get("operation.speed_of_sound_m_s")?.exact;
-      let t = `Ω = ${formatQuantity(omega, "speed")} rad/s`;
+      let t = f.unitId() === "rad/s" ? `= ${formatConverted(v)} rpm` : `Ω = ${formatQuantity(omega, "speed")} rad/s`;
       // Only a radius that can be one (a negative R has its own error; the mutated-input campaign: "tip speed -218.0 m/s").
       const rOk = typeof R === "number" && R > 0 && omega > 0;
-      if (rOk) t += `, tip speed ${formatQuantity(omega * R, "speed")} m/s`;
+      if (rOk) t += `, tip speed ${formatQuantity(omega * R, "speed", "m/s")} ${shownUnitText("m/s")}`;
       if (rOk && typeof a === "number" && a > 0) t += `, M_tip ${formatQuantity((omega * R) / a, "ratio")}`;
       hintEl.textContent = t;
     }
@@ -421,13 +432,22 @@ export class CaseForm {
     wrap.append(list, empty);
     const rows = []; // { cells: [{col, input, errEl}], row, base }
     const h = { path: item.path };
+    // A column with an SI unit (a flap's tip amplitude, m) is shown and typed in the unit system's.
+    item = {
+      ...item,
+      columns: item.columns.map((col) => {
+        const si = fieldUnits(`${item.path}[].${col.key}`)?.[0];
+        if (!si || shownUnit(si) === si) return col;
+        return { ...col, si, shown: shownUnit(si), label: col.label.replace(`(${si})`, `(${shownUnitText(si)})`) };
+      }),
+    };
 
     const addRow = (values, baseObj) => {
       const row = el("div", { className: "harmonic-row" });
       const r = { row, cells: [], base: baseObj ?? {} };
       item.columns.forEach((col) => {
         const input = el("input", { type: "text", inputmode: "decimal", placeholder: col.placeholder, "aria-label": col.label, spellcheck: "false" });
-        showNumber(input, values?.[col.key]);
+        showNumber(input, values?.[col.key], col.shown, col.si);
         input.addEventListener("input", () => this.onChange());
         row.append(el("label", { title: col.range }, [document.createTextNode(col.label), input]));
         r.cells.push({ col, input });
@@ -491,7 +511,7 @@ export class CaseForm {
             else errors.push({ path, message: `${c.col.label}: required` });
             continue;
           }
-          const v = readNumber(c.input);
+          const v = readNumber(c.input, c.col.shown);
           if (v === null) errors.push({ path, message: `${c.col.label}: enter a number` });
           else o[c.col.key] = v;
         }

@@ -99,9 +99,10 @@ export class CaseIO {
     window.addEventListener("dragover", (e) => { if (hasFiles(e)) e.preventDefault(); });
     window.addEventListener("drop", (e) => {
       if (!hasFiles(e)) return;
-      e.preventDefault();
       depth = 0;
       overlay.hidden = true;
+      if (e.defaultPrevented) return; // taken by a drop zone of its own (the measured-data card)
+      e.preventDefault();
       const f = e.dataTransfer.files?.[0];
       if (f) this.loadFile(f);
     });

@@ -6,20 +6,18 @@
 // An item is { kind, path, label, unit, ...}: the field kinds of form-fields.js, or
 // "choice" (exclusive groups of fields, radio buttons), "harmonics" (a list of rows) and
 // "slot" (a part of the page the form puts at that place: the airfoil polar control).
+// A field's unit is the SI one written here; the form shows it in the unit system chosen
+// (units.js, from the engine's SI unit of the field), a speed or the rotor speed with a menu
+// of the units it may be typed in (kn, rad/s).
 // An item's `overrides` lists what, when the case gives it, overrides the field (airfoil()).
 
-import { choicesOf, defaultOf, defaultText, limitOf, limitText, modelsFor, wakeShapes } from "./catalog.js";
+import { choicesOf, defaultOf, defaultText, fieldUnits, limitOf, limitText, modelsFor, wakeShapes } from "./catalog.js";
 
 /** Knot in m/s (1 kn = 1852 m / 3600 s, exact by definition). */
 export const KNOT_M_S = 1852 / 3600;
 
 /** The members of `rotor.airfoil` that give a polar (either one). */
 export const POLAR_PATHS = ["rotor.airfoil.polar_name", "rotor.airfoil.polar_alpha_deg_cl_cd"];
-
-const SPEED_UNITS = [
-  { id: "m/s", factor: 1 },
-  { id: "kn", factor: KNOT_M_S },
-];
 
 
 /** The layout of a `kind` case ("rotor" or "wing"), from the engine's catalog. */
@@ -43,7 +41,7 @@ class Layout {
 
   /** An optional field: blank is the engine's default, shown as the placeholder. */
   opt(kind, path, label, unit, extra = {}) {
-    return this.item(kind, path, label, unit, { optional: true, placeholder: defaultText(defaultOf(this.kind, path)), ...extra });
+    return this.item(kind, path, label, unit, { optional: true, placeholder: defaultText(defaultOf(this.kind, path), fieldUnits(path)?.[0]), ...extra });
   }
 
   /** An optional select: its blank option names the engine's default. */
@@ -203,7 +201,7 @@ class Layout {
         legend: "Operation",
         items: [
           this.num("operation.rpm", "Rotor speed", "rpm", { derived: "rpm" }),
-          this.num("operation.axial_speed_m_s", "Axial speed V∞", null, { units: SPEED_UNITS, derived: "speed" }),
+          this.num("operation.axial_speed_m_s", "Axial speed V∞", "m/s", { derived: "speed" }),
           {
             kind: "choice", name: "collective", label: "Collective", absent: "none",
             options: [
@@ -237,7 +235,7 @@ class Layout {
       {
         legend: "Operation",
         items: [
-          this.num("operation.freestream_m_s", "Freestream", null, { units: SPEED_UNITS, derived: "speed" }),
+          this.num("operation.freestream_m_s", "Freestream", "m/s", { derived: "speed" }),
           this.num("operation.alpha_deg", "Angle of attack", "deg"),
           this.opt("number", "operation.air_density_kg_m3", "Air density", "kg/m³"),
         ],

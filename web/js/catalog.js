@@ -5,8 +5,13 @@
 // the form, the plots, the sweep panel, the wake switch and the summary read them here.
 // Set once at start-up (`setCatalog`), before anything is built; no DOM.
 //
+// The SI unit of each field and result quantity is the catalog's too (`units`): the page's
+// unit systems (units.js) convert from it, so limits and defaults read in the unit shown.
+//
 // Conventions (the catalog's): fields by case path, a harmonic list's entries as `[]`
 // (`motion.pitch[].per_rev`); a default or limit with `scale` is a multiple of that field.
+
+import { shownUnit, toUnit, unitText } from "./units.js";
 
 /** Model colours, by the model's place in the catalog (the engine's order). */
 export const PALETTE = ["#d1495b", "#2e86ab", "#3b8b3b", "#7b4fa3", "#e09f3e", "#5c6b73", "#a4508b", "#2a9d8f"];
@@ -80,6 +85,16 @@ export function sweepInputs() {
   return catalog().sweep;
 }
 
+/** The SI units of a field (one per column of a table), the engine's (`units.fields`); undefined for a number without one. */
+export function fieldUnits(path) {
+  return current?.units?.fields[fieldKey(path)];
+}
+
+/** The SI unit of a result's number or list by its key (`thrust_n` → "N"), the engine's (`units.results`). */
+export function resultUnit(key) {
+  return current?.units?.results[key];
+}
+
 /** A number of the catalog as a person reads it (6 significant digits, ∞ for the largest double). */
 export function catalogNumber(v) {
   if (v === Number.MAX_VALUE) return "∞";
@@ -88,23 +103,29 @@ export function catalogNumber(v) {
   return String(Number(v.toPrecision(6)));
 }
 
-/** The placeholder text of a default: "0.25", "0.75 R", "every 5°", "vatistas". */
-export function defaultText(d) {
+/**
+ * The placeholder text of a default: "0.25", "0.75 R", "every 5°", "vatistas"; a number of
+ * a field of SI unit `si` in the unit shown (units.js).
+ */
+export function defaultText(d, si) {
   if (!d) return undefined;
-  const v = typeof d.value === "number" ? catalogNumber(d.value) : String(d.value);
+  const plain = si && !d.scale && !d.unit && typeof d.value === "number";
+  const v = typeof d.value === "number" ? catalogNumber(plain ? toUnit(d.value, shownUnit(si)) : d.value) : String(d.value);
   if (d.unit === "deg") return `every ${v}°`;
   if (d.scale === "rotor.radius_m") return `${v} R`;
   if (d.scale) return `${v} × ${d.scale}`;
   return v;
 }
 
-/** A range as text: "[0.01, 50] m", "(0, 24] /rev", "an integer in [3, 200]", "[0, 0.9) R". */
+/** A range as text: "[0.01, 50] m", "(0, 24] /rev", "an integer in [3, 200]", "[0, 0.9) R"; in the unit shown (units.js). */
 export function limitText(l) {
   if (!l) return "";
-  const lo = catalogNumber(l.min);
-  const hi = catalogNumber(l.max);
+  const shown = l.scale || !l.unit ? l.unit : shownUnit(l.unit);
+  const bound = (v) => catalogNumber(v === Number.MAX_VALUE ? v : toUnit(v, shown));
+  const lo = bound(l.min);
+  const hi = bound(l.max);
   if (l.integer) return `an integer in [${lo}, ${hi}]`;
   const scale = l.scale === "rotor.radius_m" ? " R" : l.scale === "wing.span_m" ? " × span" : "";
-  const unit = scale || (l.unit ? ` ${l.unit}` : "");
+  const unit = scale || (l.unit ? ` ${unitText(shown)}` : "");
   return `${l.min_open ? "(" : "["}${lo}, ${hi}${l.max_open ? ")" : "]"}${unit}`;
 }

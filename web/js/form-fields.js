@@ -8,6 +8,7 @@
 // { error }, event: the DOM event that means "edited" (null: the kind listens itself) }.
 
 import { modelLabel, models as catalogModels } from "./catalog.js";
+import { fromTyped, shownUnit, toUnit, unitText } from "./units.js";
 
 const NUMBER_RE = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
 
@@ -90,21 +91,32 @@ export function displayNumber(v) {
 }
 
 /**
- * Shows the loaded number `v` in `input`, rounded (displayNumber), remembering the exact
- * value: `readNumber` gives it back as long as the text is what was shown.
+ * Shows the loaded number `v` (SI) in `input`, rounded (displayNumber), in `unit` when one
+ * is given (an id of units.js: "ft", "kn"), remembering the exact SI value: `readNumber`
+ * gives it back as long as the text is what was shown.
  */
-export function showNumber(input, v) {
-  const text = typeof v === "number" ? displayNumber(v) : "";
+export function showNumber(input, v, unit = null, si = null) {
+  const text = typeof v === "number" ? displayNumber(unit ? toUnit(v, unit) : v) : "";
   input.value = text;
   input.dataset.shown = text;
   input.dataset.exact = typeof v === "number" ? String(v) : "";
-  input.title = typeof v === "number" && text !== String(v) ? `exact value kept in the case: ${v}` : "";
+  const converted = unit && si && unit !== si;
+  input.title = typeof v === "number" && (converted || text !== String(v)) ? `exact value kept in the case: ${v}${converted ? ` ${unitText(si)}` : ""}` : "";
 }
 
-/** The number in `input`: the exact loaded value while its rounded text is untouched, else what was typed (null when not a number). */
-export function readNumber(input) {
+/**
+ * The number in `input` (SI): the exact loaded value while its rounded text is untouched,
+ * else what was typed, in `unit` when one is given, converted once (units.js `fromTyped`);
+ * null when not a number.
+ */
+export function readNumber(input, unit = null) {
   if (input.dataset.exact && input.value === input.dataset.shown) return Number(input.dataset.exact);
-  return parseNumber(input.value);
+  return unit ? fromTyped(input.value, unit) : parseNumber(input.value);
+}
+
+/** The unit a column of SI unit `si` is shown in (null for a number without a unit). */
+function columnShown(si) {
+  return si ? shownUnit(si) : null;
 }
 
 /**
@@ -116,15 +128,23 @@ export function formatConverted(v) {
   return displayNumber(v);
 }
 
-/** The table of a `table` field: rows of `item.columns` (2 or 3) numbers, one row a line. */
-function readTable(input, item) {
+/**
+ * The table of a `table` field: rows of `item.columns` (2 or 3) numbers, one row a line,
+ * each column in the unit shown for its SI unit (`item.si`); the rows shown are given back
+ * exactly while the text is what was shown (`f.tableShown`).
+ */
+function readTable(input, item, f) {
+  if (f?.tableShown !== undefined && input.value === f.tableShown) return { present: true, value: structuredClone(f.tableExact) };
   const n = item.columns ?? 2;
   const shape = item.shape ?? (n === 3 ? "r/R, c/R, β" : "r, value");
   const lines = input.value.split("\n").map((l) => l.trim()).filter((l) => l !== "");
   if (lines.length === 0) return item.optional ? { present: false } : { error: `enter at least two rows: ${shape}` };
   const rows = [];
   for (const [i, l] of lines.entries()) {
-    const parts = l.split(/[\s,;]+/).filter(Boolean).map(parseNumber);
+    const parts = l.split(/[\s,;]+/).filter(Boolean).map((t, j) => {
+      const u = columnShown(item.si?.[j]);
+      return u ? fromTyped(t, u) : parseNumber(t);
+    });
     if (parts.length !== n || parts.some((p) => p === null)) return { error: `line ${i + 1}: expected ${n === 3 ? "three" : "two"} numbers "${shape}"` };
     rows.push(parts);
   }
@@ -143,8 +163,8 @@ const NUMBER_KIND = {
   make: (item, id) => el("input", { type: "text", id, inputmode: "decimal", placeholder: item.placeholder, spellcheck: "false" }),
   set: (input, v, f) => {
     f.exact = typeof v === "number" ? v : undefined;
-    if (f.unitSelect) f.unitSelect.value = f.item.units[0].id; // show the case's own unit
-    showNumber(input, v);
+    if (f.unitSelect) f.unitSelect.value = f.choices[0]; // the unit system's own unit
+    showNumber(input, v, f.unitId?.(), f.si);
   },
   get: readNumberField,
   event: null, // the form follows the typed number itself (units, derived hints)
@@ -171,7 +191,16 @@ export const FIELD_KINDS = {
   table: {
     // A three-column table keeps each row on one line (it scrolls sideways rather than wrap).
     make: (item, id) => el("textarea", { id, rows: item.rows ?? (item.columns === 3 ? 8 : 4), wrap: item.columns === 3 || item.wide ? "off" : undefined, placeholder: item.placeholder ?? "one pair per line: r, value", spellcheck: "false" }),
-    set: (input, v) => { input.value = Array.isArray(v) ? v.map((p) => p.join(", ")).join("\n") : ""; },
+    set: (input, v, f) => {
+      const converted = (f?.item.si ?? []).some((u) => u && shownUnit(u) !== u);
+      const cellText = (x, j) => (converted && f.item.si[j] ? displayNumber(toUnit(x, shownUnit(f.item.si[j]))) : String(x));
+      input.value = Array.isArray(v) ? v.map((p) => p.map(cellText).join(", ")).join("\n") : "";
+      // Rows shown in another unit are rounded: the exact SI rows are kept while the text is untouched.
+      if (f) {
+        f.tableShown = converted && Array.isArray(v) ? input.value : undefined;
+        f.tableExact = converted && Array.isArray(v) ? structuredClone(v) : undefined;
+      }
+    },
     get: readTable,
     event: "input",
   },

@@ -3,7 +3,10 @@
 // same quantity the same way. The exact double is never changed: exports and share links
 // write every digit (CSV the shortest text that reads back to the same double, String(x);
 // a float32 as the shortest text that reads back to the same float32, `shortestFloat32`).
-// No DOM.
+// The unit system (units.js) is applied here too: `formatQuantity(v, kind, si)` shows an SI
+// value `v` of unit `si` in the unit chosen, by the same rule. No DOM.
+
+import { shownValue } from "./units.js";
 
 /**
  * Significant figures by kind of quantity (`sig`), or a fixed resolution (`decimals`) for
@@ -28,10 +31,12 @@ export const QUANTITY_RULES = {
 /**
  * `v` as text by its kind's rule: `sig` significant figures with their trailing zeros (the
  * same count for every value of the quantity: 0.6570 beside 0.6568), no exponent between
- * 1e-6 and 10^sig (12350, not 1.235e+4), "0" for zero, "–" for no number.
+ * 1e-6 and 10^sig (12350, not 1.235e+4), "0" for zero, "–" for no number. With `si`, the
+ * SI unit of `v`, the value is first converted to the unit shown for it (units.js).
  */
-export function formatQuantity(v, kind) {
+export function formatQuantity(v, kind, si) {
   if (typeof v !== "number" || !Number.isFinite(v)) return "–";
+  if (si) v = shownValue(v, si);
   const rule = QUANTITY_RULES[kind];
   if (!rule) throw new Error(`no display rule for '${kind}'`);
   if (rule.decimals !== undefined) return v.toFixed(rule.decimals).replace(/^-(0\.?0*)$/, "$1");

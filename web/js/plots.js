@@ -4,7 +4,8 @@
 //
 // A series is keyed by its model, or by a prefix and its model: "pin:usll" a pinned run's
 // USLL (dashed, in a lighter tint of USLL's colour, its legend marker dashed), "nc:usll" the
-// points of USLL's runs that did not converge (hollow markers, no line: a sweep's).
+// points of USLL's runs that did not converge (hollow markers, no line: a sweep's), "meas:0"
+// a measured set (measured.js: dark filled markers, no line; its label `LinePlot.measuredLabel`).
 import uPlot from "uplot";
 import { modelColor, modelLabel } from "./catalog.js";
 import { formatQuantity } from "./numbers.js";
@@ -49,15 +50,19 @@ export function tint(hex, t) {
 /** How much lighter a pinned run's curve is than the live one of its model. */
 const PINNED_TINT = 0.5;
 
-/** A series key's parts: { kind: "live" | "pin" | "nc", model }. */
+/** A series key's parts: { kind: "live" | "pin" | "nc" | "meas", model }. */
 export function seriesKey(key) {
-  const m = /^(pin|nc):(.*)$/.exec(key);
+  const m = /^(pin|nc|meas):(.*)$/.exec(key);
   return m ? { kind: m[1], model: m[2] } : { kind: "live", model: key };
 }
+
+/** The colour of measured points: near black, apart from every model's. */
+export const MEASURED_COLOR = "#1d232b";
 
 /** A series' label, colour and dash. */
 export function seriesStyle(key) {
   const { kind, model } = seriesKey(key);
+  if (kind === "meas") return { label: LinePlot.measuredLabel?.(key) ?? "measured", color: MEASURED_COLOR, measured: true };
   const label = modelLabel(model);
   if (kind === "pin") return { label: `${label} (pinned)`, color: tint(modelColor(model), PINNED_TINT), dash: [6, 4] };
   if (kind === "nc") return { label: `${label} not converged`, color: modelColor(model), hollow: true };
@@ -141,8 +146,8 @@ export class LinePlot {
             width: 1.6 * k,
             dash: st.dash?.map((x) => x * k),
             // Hollow markers and no line for points that did not converge; a sweep's curves mark their points.
-            points: st.hollow ? { show: true, size: 10 * k, width: 2 * k, stroke: st.color, fill: "#fff" } : { show: !!spec.points, size: 6 * k, fill: st.color },
-            paths: st.hollow ? () => null : undefined,
+            points: st.hollow ? { show: true, size: 10 * k, width: 2 * k, stroke: st.color, fill: "#fff" } : st.measured ? { show: true, size: 8 * k, width: 1.5 * k, stroke: st.color, fill: st.color } : { show: !!spec.points, size: 6 * k, fill: st.color },
+            paths: st.hollow || st.measured ? () => null : undefined,
             spanGaps: true,
             value: (u, v, sidx, idx) => formatQuantity(idx == null ? lastValue(u.data[sidx]) : v, spec.yKind ?? "load"),
           };
@@ -195,10 +200,10 @@ export class LinePlot {
         mk.style.background = "transparent";
         mk.style.height = "0";
         mk.style.marginTop = "6px";
-      } else if (st.hollow) {
+      } else if (st.hollow || st.measured) {
         mk.style.borderStyle = "solid";
         mk.style.borderRadius = "50%";
-        mk.style.background = "#fff";
+        mk.style.background = st.measured ? st.color : "#fff";
       } else {
         mk.style.borderWidth = "2px 0 0 0";
         mk.style.borderStyle = "solid";
@@ -306,8 +311,8 @@ export class LinePlot {
         const st = seriesStyle(m);
         ctx.strokeStyle = ctx.fillStyle = st.color;
         ctx.lineWidth = 2 * s;
-        if (st.hollow) {
-          ctx.fillStyle = "#fff";
+        if (st.hollow || st.measured) {
+          ctx.fillStyle = st.measured ? st.color : "#fff";
           ctx.beginPath();
           ctx.arc(x + 9 * s, y - 5 * s, 4 * s, 0, 2 * Math.PI);
           ctx.fill();

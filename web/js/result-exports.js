@@ -1,4 +1,4 @@
-// The Export buttons (histories CSV, result JSON, wake VTK) and the full result shaped like `ullt run`'s output; uses the DOM, share.js's schema version, export.js and the page state it is given.
+// The Export buttons (histories CSV, spanwise CSV, result JSON, wake VTK) and the full result shaped like `ullt run`'s output; uses the DOM, share.js's schema version, export.js and the page state it is given.
 //
 // A run that was cancelled or stopped is exported too, marked partial: the file names say
 // `-partial`, the result has `"partial": true` and, per model that did not finish,
@@ -6,9 +6,9 @@
 // histories the worker had posted (every step up to the last progress message).
 import { $ } from "./dom.js";
 import { SCHEMA_VERSION } from "./share.js";
-import { download, historiesCsv, safeName, wakeVtk } from "./export.js";
+import { download, historiesCsv, safeName, spanwiseCsv, wakeVtk } from "./export.js";
 
-const BUTTONS = ["#export-csv-btn", "#export-json-btn", "#export-vtk-btn"];
+const BUTTONS = ["#export-csv-btn", "#export-span-csv-btn", "#export-json-btn", "#export-vtk-btn"];
 
 /**
  * Each model's entry: the worker's result when it finished or stopped, else (cancelled)
@@ -67,6 +67,11 @@ export class ResultExports {
       // Columns in the case's model order, whatever finished first; partial ones too.
       download(`${safeName(run.caseObj.name)}${isPartial(run) ? "-partial" : ""}-histories.csv`, historiesCsv(modelEntries(run)), "text/csv");
     });
+    $("#export-span-csv-btn").addEventListener("click", () => {
+      const run = state.run;
+      if (!run) return;
+      download(`${safeName(run.caseObj.name)}${isPartial(run) ? "-partial" : ""}-spanwise.csv`, spanwiseCsv(modelEntries(run), run.caseObj.name), "text/csv");
+    });
     $("#export-vtk-btn").addEventListener("click", () => {
       const run = state.run;
       const m = wakeView.shown;
@@ -87,6 +92,7 @@ export class ResultExports {
   /** The run ended: CSV and JSON when some model has a result. */
   resultsReady(any) {
     $("#export-csv-btn").disabled = !any;
+    $("#export-span-csv-btn").disabled = !any;
     $("#export-json-btn").disabled = !any;
   }
 

@@ -2,6 +2,7 @@
 import { LinePlot } from "./plots.js";
 import { modelLabel } from "./catalog.js";
 import { formatQuantity } from "./numbers.js";
+import { shownUnitText, shownValue, unitSystem, withUnit } from "./units.js";
 
 /** A rotor's history plots run in revolutions, ψ / 360° (the results keep ψ in degrees). */
 const REV_LABEL = "revolutions (ψ / 360°)";
@@ -9,28 +10,37 @@ const REV_LABEL = "revolutions (ψ / 360°)";
 const SPAN = { xKind: "position", yKind: "circulation" };
 /** A rotor's azimuths (deg) as the history plots' x: revolutions. */
 const toRevolutions = (azimuthDeg) => Float64Array.from(azimuthDeg ?? [], (a) => a / 360);
+/** SI values of unit `si` in the unit shown (units.js); the same array in SI. */
+export const shown = (values, si) => (unitSystem() === "si" || !values ? values : Array.from(values, (v) => shownValue(v, si)));
 
-/** Titles, axis labels, legend rules and PNG file names of the plots, for a case kind. */
+/**
+ * Titles, axis labels (in the unit system shown: units.js), legend rules and PNG file names
+ * of the plots, for a case kind; `quantity` the result's key of a spanwise plot's values
+ * (what a measured column of that name is drawn on).
+ */
 export function plotSpecs(kind) {
   if (kind === "wing") {
     return {
-      a: { title: "Lift vs time", xLabel: "time (s)", yLabel: "lift L (N)", file: "lift-vs-time", xKind: "time", yKind: "load" },
+      a: { title: "Lift vs time", xLabel: "time (s)", yLabel: withUnit("lift L", "N"), file: "lift-vs-time", xKind: "time", yKind: "load" },
       b: { title: "Lift coefficient vs time", xLabel: "time (s)", yLabel: "CL", file: "cl-vs-time", xKind: "time", yKind: "coefficient" },
-      spanA: { title: "Circulation along the span", xLabel: "y (m)", yLabel: "Γ (m²/s)", file: "circulation-vs-y", ...SPAN },
-      spanB: { title: "Sectional lift along the span", xLabel: "y (m)", yLabel: "lift (N/m)", file: "lift-vs-y", ...SPAN },
+      spanA: { title: "Circulation along the span", xLabel: withUnit("y", "m"), yLabel: withUnit("Γ", "m²/s"), file: "circulation-vs-y", quantity: "circulation_m2_s", ...SPAN },
+      spanB: { title: "Sectional lift along the span", xLabel: withUnit("y", "m"), yLabel: withUnit("lift", "N/m"), file: "lift-vs-y", quantity: "lift_n_per_m", ...SPAN },
       spanC: null,
       spanD: null,
     };
   }
   return {
-    a: { title: "Thrust vs revolutions", xLabel: REV_LABEL, yLabel: "thrust T (N)", file: "thrust-vs-revolutions", xKind: "revolution", yKind: "load" },
-    b: { title: "Torque vs revolutions", xLabel: REV_LABEL, yLabel: "torque Q (N·m)", file: "torque-vs-revolutions", xKind: "revolution", yKind: "load" },
-    spanA: { title: "Circulation vs r/R (mean over the last revolution)", xLabel: "r/R", yLabel: "Γ (m²/s)", file: "circulation-vs-r", ...SPAN },
-    spanB: { title: "Sectional lift vs r/R (mean over the last revolution)", xLabel: "r/R", yLabel: "lift (N/m)", file: "lift-vs-r", ...SPAN },
-    spanC: { title: "Induced angle vs r/R (mean over the last revolution)", xLabel: "r/R", yLabel: "induced angle ε (deg, + down)", file: "induced-angle-vs-r", ...SPAN },
-    spanD: { title: "Induced inflow vs r/R (mean over the last revolution)", xLabel: "r/R", yLabel: "induced inflow v (m/s, + down)", file: "induced-inflow-vs-r", ...SPAN },
+    a: { title: "Thrust vs revolutions", xLabel: REV_LABEL, yLabel: withUnit("thrust T", "N"), file: "thrust-vs-revolutions", xKind: "revolution", yKind: "load" },
+    b: { title: "Torque vs revolutions", xLabel: REV_LABEL, yLabel: withUnit("torque Q", "N·m"), file: "torque-vs-revolutions", xKind: "revolution", yKind: "load" },
+    spanA: { title: "Circulation vs r/R (mean over the last revolution)", xLabel: "r/R", yLabel: withUnit("Γ", "m²/s"), file: "circulation-vs-r", quantity: "circulation_m2_s", ...SPAN },
+    spanB: { title: "Sectional lift vs r/R (mean over the last revolution)", xLabel: "r/R", yLabel: withUnit("lift", "N/m"), file: "lift-vs-r", quantity: "lift_n_per_m", ...SPAN },
+    spanC: { title: "Induced angle vs r/R (mean over the last revolution)", xLabel: "r/R", yLabel: "induced angle ε (deg, + down)", file: "induced-angle-vs-r", quantity: "induced_angle_deg", ...SPAN },
+    spanD: { title: "Induced inflow vs r/R (mean over the last revolution)", xLabel: "r/R", yLabel: `induced inflow v (${shownUnitText("m/s")}, + down)`, file: "induced-inflow-vs-r", quantity: "induced_inflow_m_s", ...SPAN },
   };
 }
+
+/** The SI unit of each spanwise quantity the plots draw (result keys). */
+const SPAN_UNITS = { circulation_m2_s: "m²/s", lift_n_per_m: "N/m", induced_angle_deg: "deg", induced_inflow_m_s: "m/s" };
 
 /**
  * The shaded ranges of the history plots (their x: revolutions, or a wing's time): each
@@ -78,6 +88,12 @@ export function bandNote(kind, bands) {
   return `${head}; each model's own (its colour on top): ${bands.map((b) => `${b.models.map(modelLabel).join(", ")} ${range(b)}`).join("; ")}.`;
 }
 
+/** Points (x, y) sorted by x, as a plot's data takes them. */
+export function sortedPoints(x, y) {
+  const pts = x.map((v, i) => [v, y[i]]).sort((a, b) => a[0] - b[0]);
+  return [pts.map((p) => p[0]), pts.map((p) => p[1])];
+}
+
 // Partial histories are redrawn at most every REDRAW_MS: each redraw rasterizes two
 // canvases, CPU time the workers could use on a small machine.
 const REDRAW_MS = 250;
@@ -90,7 +106,7 @@ export class RunPlots {
     this.lastRedraw = 0;
   }
 
-  /** Empty plots with the axes of a case kind, one series per model (and per pinned model). */
+  /** Empty plots with the axes of a case kind, one series per model (and per pinned model, and per measured set on its plot). */
   configure(kind, models) {
     const specs = plotSpecs(kind);
     this.kind = kind;
@@ -98,8 +114,14 @@ export class RunPlots {
     for (const [k, p] of Object.entries(this.plots)) {
       // A plot a kind does not have (a wing's induced angle and inflow) is hidden.
       p.card.hidden = !specs[k];
-      if (specs[k]) p.configure(specs[k], all);
+      const measured = kind === "rotor" && specs[k]?.quantity ? (this.measured ?? []).filter((s) => s.abscissa === "r_over_radius" && s.columns.some(([q]) => q === specs[k].quantity)).map((s) => s.key) : [];
+      if (specs[k]) p.configure(specs[k], [...all, ...measured]);
     }
+  }
+
+  /** The measured sets to draw (measured.js: `{ key: "meas:…", label, abscissa, x, columns }`). */
+  setMeasured(sets) {
+    this.measured = sets;
   }
 
   /** Keeps `run`'s case and results (copied) as dashed curves on every plot until `unpin`. */
@@ -140,8 +162,8 @@ export class RunPlots {
     const data = { a: {}, b: {} };
     const put = (m, src) => {
       const x = run.kind === "rotor" ? toRevolutions(src.azimuth_deg) : src.time_s;
-      data.a[m] = [x, run.kind === "rotor" ? src.thrust_n : src.lift_n];
-      data.b[m] = [x, run.kind === "rotor" ? src.torque_nm : src.cl];
+      data.a[m] = [x, shown(run.kind === "rotor" ? src.thrust_n : src.lift_n, "N")];
+      data.b[m] = [x, run.kind === "rotor" ? shown(src.torque_nm, "N·m") : src.cl];
     };
     for (const [m, r] of this.#pinnedResults(run.kind)) put(m, r);
     for (const m of run.models) put(m, run.results[m] ?? run.hist[m]);
@@ -172,16 +194,28 @@ export class RunPlots {
         const radius = run.caseObj?.rotor?.radius_m ?? 1;
         const x = s ? s.r_over_radius : (r.r_m ?? []).map((v) => v / radius);
         if (!x.length) continue;
-        d.spanA[m] = [x, s ? s.circulation_m2_s : r.circulation_m2_s];
-        d.spanB[m] = [x, s ? s.lift_n_per_m : r.lift_n_per_m];
+        d.spanA[m] = [x, shown(s ? s.circulation_m2_s : r.circulation_m2_s, "m²/s")];
+        d.spanB[m] = [x, shown(s ? s.lift_n_per_m : r.lift_n_per_m, "N/m")];
         if (s) {
           d.spanC[m] = [x, s.induced_angle_deg];
-          d.spanD[m] = [x, s.induced_inflow_m_s];
+          d.spanD[m] = [x, shown(s.induced_inflow_m_s, "m/s")];
         } else if (r.induced_angle_deg) d.spanC[m] = [x, r.induced_angle_deg];
       } else {
         if (!r.y_m) continue;
-        d.spanA[m] = [r.y_m, r.circulation_m2_s];
-        d.spanB[m] = [r.y_m, r.lift_n_per_m];
+        const y = shown(r.y_m, "m");
+        d.spanA[m] = [y, shown(r.circulation_m2_s, "m²/s")];
+        d.spanB[m] = [y, shown(r.lift_n_per_m, "N/m")];
+      }
+    }
+    // Measured points (measured.js): markers on the plot of their quantity, against r/R.
+    if (run.kind === "rotor") {
+      const specs = plotSpecs("rotor");
+      for (const set of this.measured ?? []) {
+        if (set.abscissa !== "r_over_radius") continue;
+        for (const [q, values] of set.columns) {
+          const key = Object.keys(specs).find((k) => specs[k]?.quantity === q);
+          if (key) d[key][set.key] = sortedPoints(set.x, shown(values, SPAN_UNITS[q]));
+        }
       }
     }
     if (run.kind === "rotor") {

@@ -6,6 +6,7 @@
 import { $, cell } from "./dom.js";
 import { modelLabel } from "./catalog.js";
 import { formatQuantity } from "./numbers.js";
+import { shownUnitText, shownValue, unitSystem, withUnit } from "./units.js";
 
 /** The excitation frequencies (/rev) the results give harmonics at, each once, in the engine's order. */
 export function harmonicFrequencies(results) {
@@ -35,20 +36,22 @@ export function meanLiftLastQuarter(r) {
 }
 
 /**
- * The table's rows: { label, key (data-quantity), fn(result, model), kind, result } with
- * `kind` the display rule of numbers.js (one per quantity, the same for every model's
- * cell) and `result` the result entry's path where the row shows one as it is (what a
- * preset's measured reference names).
+ * The table's rows: { label, key (data-quantity), fn(result, model), kind, result, unit }
+ * with `kind` the display rule of numbers.js (one per quantity, the same for every model's
+ * cell), `result` the result entry's path where the row shows one as it is (what a
+ * preset's measured reference names) and `unit` the SI unit of what `fn` gives, shown in
+ * the unit system chosen (units.js; the label names the unit shown).
  */
 export function summaryRows(run) {
   const rows = [];
-  const row = (label, key, fn, kind) => rows.push({ label, key, fn, kind });
+  const row = (label, key, fn, kind, unit) => rows.push({ label: unit ? withUnit(label, unit) : label, key, fn, kind, unit });
+  const si = unitSystem() === "si";
   if (run.kind === "rotor") {
-    row("Mean thrust T (N)", "mean_thrust_n", (r) => r.mean_last_rev?.thrust_n, "load");
-    row("Mean torque Q (N·m)", "mean_torque_nm", (r) => r.mean_last_rev?.torque_nm, "load");
-    // Power in kW, or in W where every model's is under 1 kW (a model propeller's 34.74 W, not 0.03474 kW).
+    row("Mean thrust T", "mean_thrust_n", (r) => r.mean_last_rev?.thrust_n, "load", "N");
+    row("Mean torque Q", "mean_torque_nm", (r) => r.mean_last_rev?.torque_nm, "load", "N·m");
+    // Power in kW, or in W where every model's is under 1 kW (a model propeller's 34.74 W, not 0.03474 kW); in hp in US units.
     const powers = Object.values(run.results ?? {}).map((r) => Math.abs(r?.mean_last_rev?.power_w)).filter(Number.isFinite);
-    if (powers.length && Math.max(...powers) < 1000) row("Mean power P (W)", "mean_power_w", (r) => r.mean_last_rev?.power_w, "load");
+    if (!si || (powers.length && Math.max(...powers) < 1000)) row("Mean power P", "mean_power_w", (r) => r.mean_last_rev?.power_w, "load", "W");
     else row("Mean power P (kW)", "mean_power_kw", (r) => (r.mean_last_rev?.power_w ?? NaN) / 1000, "load");
     // Coefficients: the engine's (result.coefficients), each label stating its formula,
     // since the rotorcraft and propeller conventions are easy to mix up.
@@ -68,15 +71,15 @@ export function summaryRows(run) {
     if (!hover) row("Efficiency η = J C_T / C_P", "efficiency", co("efficiency"), "ratio");
     for (const n of harmonicFrequencies(run.results)) {
       const h = (r) => (r.harmonics ?? []).find((x) => x.per_rev === n);
-      row(`Thrust ${n}/rev amplitude (N)`, `thrust_${n}p_amplitude_n`, (r) => h(r)?.thrust_amplitude_n, "load");
+      row(`Thrust ${n}/rev amplitude`, `thrust_${n}p_amplitude_n`, (r) => h(r)?.thrust_amplitude_n, "load", "N");
       row(`Thrust ${n}/rev phase (deg)`, `thrust_${n}p_phase_deg`, (r) => h(r)?.thrust_phase_deg, "angle");
     }
     row("Wake convergence", "convergence", (r) => convergenceText(r.convergence), null);
-    row("Thrust range, last rev (N)", "thrust_range_n", (r) => lastRevolutionRange(r, run.caseObj), "load");
+    row("Thrust range, last rev", "thrust_range_n", (r) => lastRevolutionRange(r, run.caseObj), "load", "N");
   } else {
     row("Mean CL (last quarter)", "mean_cl_last_quarter", (r) => r.mean_cl_last_quarter, "coefficient");
-    row("Final lift (N)", "final_lift_n", (r) => r.lift_n?.[r.lift_n.length - 1], "load");
-    row("Mean lift, last quarter (N)", "mean_lift_last_quarter_n", meanLiftLastQuarter, "load");
+    row("Final lift", "final_lift_n", (r) => r.lift_n?.[r.lift_n.length - 1], "load", "N");
+    row("Mean lift, last quarter", "mean_lift_last_quarter_n", meanLiftLastQuarter, "load", "N");
   }
   row("Compute time (s)", "compute_time_s", (r, m) => (run.status[m]?.elapsedMs ?? NaN) / 1000, "time");
   for (const r of rows) r.result = RESULT_OF_ROW[r.key];
@@ -102,7 +105,7 @@ function resultAt(res, path) {
  */
 function measuredRow(row, m) {
   return {
-    label: `measured ${formatQuantity(m.value, row.kind)} (${m.source}): difference (%)`,
+    label: `measured ${formatQuantity(m.value, row.kind, row.unit)}${row.unit ? ` ${shownUnitText(row.unit)}` : ""} (${m.source}): difference (%)`,
     key: `measured_${row.key}`,
     fn: (res) => {
       const v = resultAt(res, m.result);
@@ -133,8 +136,11 @@ function valueCell(row, res, key, model, extra = {}) {
   const v = res ? row.fn(res, key) : undefined;
   if (typeof v === "string") return cell("td", v, { "data-model": model, "data-text": v, ...extra });
   const ok = typeof v === "number" && Number.isFinite(v);
-  // data-value keeps every digit (String(x) round-trips), the text is rounded for people.
-  return cell("td", ok ? formatQuantity(v, row.kind) : "–", ok ? { "data-model": model, "data-value": String(v), ...extra } : { "data-model": model, ...extra });
+  // data-value keeps every digit (String(x) round-trips) of the number shown, in the unit
+  // shown (data-si: the SI value, where it differs), the text is rounded for people.
+  const shown = ok && row.unit ? shownValue(v, row.unit) : v;
+  const si = ok && shown !== v ? { "data-si": String(v) } : {};
+  return cell("td", ok ? formatQuantity(shown, row.kind) : "–", ok ? { "data-model": model, "data-value": String(shown), ...si, ...extra } : { "data-model": model, ...extra });
 }
 
 /**

@@ -15,6 +15,21 @@ import { fmtEta } from "./run-controller.js";
 import { encodeCaseHash } from "./share.js";
 import { download, safeName } from "./export.js";
 import { SWEEP_QUANTITIES, SweepRunner, defaultPlots, notConverged, quantity, sweepCsv, sweepEstimate, sweepHashPart, sweepModels, sweepParameters } from "./sweep.js";
+import { sweepPoints } from "./measured.js";
+import { fromTyped, shownUnit, shownUnitText, shownValue, unitSystem } from "./units.js";
+
+// Units (units.js): the varied input's range is typed in the unit shown and sent to the
+// engine (and the sweep link) as the list of its SI values, each converted once; the
+// curves and the CSV are in the units shown. Measured sets (measured.js, `this.measured`)
+// are drawn as markers on the plots of their quantities.
+
+/** A sweep quantity's or input's label in the unit shown: "(N)" → "(lbf)". */
+function labelIn(label, si) {
+  return si && shownUnit(si) !== si ? label.replace(`(${si})`, `(${shownUnitText(si)})`) : label;
+}
+
+/** SI values of unit `si` in the unit shown. */
+const shownAll = (values, si) => (si && unitSystem() !== "si" ? values.map((v) => shownValue(v, si)) : values);
 
 /** Start, stop and step a parameter's range opens with, from the case's value. */
 function defaultRange(parameter, caseObj) {
@@ -48,11 +63,14 @@ export class SweepPanel {
     this.parameters = [];
     this.plots = ["a", "b", "c"].map((k) => new LinePlot($(`#sweep-plot-${k}`)));
     this.axes = ["a", "b", "c"].map((k) => ({ x: $(`#sweep-plot-${k} .sweep-x`), y: $(`#sweep-plot-${k} .sweep-y`) }));
-    $("#sweep-param").addEventListener("change", () => this.#resetRange());
+    $("#sweep-param").addEventListener("change", () => {
+      this.#resetRange();
+      this.redraw();
+    });
     for (const id of ["#sweep-start", "#sweep-stop", "#sweep-step", "#sweep-models"]) $(id).addEventListener("input", () => this.scheduleEstimate());
     for (const [i, a] of this.axes.entries()) {
-      a.x.append(new Option("the varied input", "value"), ...SWEEP_QUANTITIES.map((q) => new Option(q.label, q.id)));
-      a.y.append(...SWEEP_QUANTITIES.map((q) => new Option(q.label, q.id)));
+      a.x.append(new Option("the varied input", "value"), ...SWEEP_QUANTITIES.map((q) => new Option(labelIn(q.label, q.unit), q.id)));
+      a.y.append(...SWEEP_QUANTITIES.map((q) => new Option(labelIn(q.label, q.unit), q.id)));
       a.x.addEventListener("change", () => this.#configure(i));
       a.y.addEventListener("change", () => this.#configure(i));
     }
@@ -85,6 +103,7 @@ export class SweepPanel {
     });
     $("#sweep-run-btn").disabled = false;
     $("#sweep-link-btn").disabled = false;
+    this.redraw();
   }
 
   /** Prices the sweep the controls describe a moment after the last change (the form's too). */
@@ -142,9 +161,42 @@ export class SweepPanel {
     });
   }
 
-  /** The spec the controls describe. */
+  /** The SI unit of the input varied now (the engine's catalog; "" for J). */
+  paramUnit(id = $("#sweep-param").value) {
+    return this.parameters.find((p) => p.id === id)?.unit ?? "";
+  }
+
+  /** Everything drawn again in the units shown and with the measured sets (the unit system or the sets changed). */
+  redraw() {
+    for (const a of this.axes) {
+      for (const o of [...a.x.options, ...a.y.options]) {
+        const q = SWEEP_QUANTITIES.find((x) => x.id === o.value);
+        if (q) o.text = labelIn(q.label, q.unit);
+      }
+    }
+    const u = this.paramUnit();
+    $("#sweep-unit").textContent = u ? shownUnitText(u) : "";
+    for (let i = 0; i < this.plots.length; i++) this.#configure(i);
+  }
+
+  /** The measured points on plot `i` (measured.js `sweepPoints`): [{ key, x, y }]. */
+  #measuredOn(i) {
+    const { x, y } = this.axes[i];
+    const parameter = this.sweep?.spec.parameter ?? $("#sweep-param").value;
+    return (this.measured?.() ?? []).map((set) => ({ key: set.key, pts: sweepPoints(set, x.value, y.value, parameter) })).filter((m) => m.pts);
+  }
+
+  /** The spec the controls describe (a range typed in another unit than the SI one: the list of its SI values). */
   spec() {
-    const range = `${$("#sweep-start").value.trim()}:${$("#sweep-stop").value.trim()}:${$("#sweep-step").value.trim()}`;
+    let range = `${$("#sweep-start").value.trim()}:${$("#sweep-stop").value.trim()}:${$("#sweep-step").value.trim()}`;
+    const u = this.paramUnit();
+    if (u && shownUnit(u) !== u && this.state.engine) {
+      try {
+        range = Array.from(this.state.engine.sweep_values(range), (v) => String(fromTyped(String(v), shownUnit(u)))).join(",");
+      } catch {
+        // the engine says what is wrong with the range when the sweep is planned
+      }
+    }
     const models = this.models.filter((m) => $(`#sweep-model-${m}`).checked);
     return { parameter: $("#sweep-param").value, range, models };
   }
@@ -222,15 +274,17 @@ export class SweepPanel {
     const param = this.parameters.find((p) => p.id === (s?.spec.parameter ?? $("#sweep-param").value));
     const qx = SWEEP_QUANTITIES.find((q) => q.id === x.value);
     const qy = SWEEP_QUANTITIES.find((q) => q.id === y.value);
-    const xl = x.value === "value" ? (param?.label ?? "value") : qx.label;
-    const yl = qy.label;
+    const xl = x.value === "value" ? labelIn(param?.label ?? "value", param?.unit) : labelIn(qx.label, qx.unit);
+    const yl = labelIn(qy.label, qy.unit);
     const title = `${qy.short} vs ${x.value === "value" ? (param?.short ?? param?.id) : qx.short}`;
     const models = s?.spec.models ?? this.models;
     // A model's points that did not converge: a series of hollow markers over its curve ("nc:usll").
     const hollow = s ? models.filter((m) => s.rows.some((r) => r.model === m && notConverged(r))).map((m) => `nc:${m}`) : [];
+    const measured = this.#measuredOn(i);
     this.plots[i].caseName = s ? `${s.caseObj.name}, sweep of ${s.spec.parameter}` : null;
-    this.plots[i].configure({ title, xLabel: xl, yLabel: yl, file: `sweep-${y.value}-vs-${x.value}`, empty: "Run a sweep to draw this curve.", points: true }, [...models, ...hollow]);
+    this.plots[i].configure({ title, xLabel: xl, yLabel: yl, file: `sweep-${y.value}-vs-${x.value}`, empty: "Run a sweep to draw this curve.", points: true }, [...models, ...hollow, ...measured.map((m) => m.key)]);
     if (s) this.#drawPlot(i, s);
+    else if (measured.length) this.plots[i].setData(Object.fromEntries(measured.map((m) => [m.key, m.pts])));
   }
 
   #drawPlot(i, s) {
@@ -238,11 +292,15 @@ export class SweepPanel {
     const hollowNeeded = s.spec.models.filter((m) => s.rows.some((r) => r.model === m && notConverged(r))).map((m) => `nc:${m}`);
     if (hollowNeeded.some((k) => !this.plots[i].models.includes(k))) return this.#configure(i);
     const byModel = {};
+    const measured = this.#measuredOn(i);
+    if (measured.some((m) => !this.plots[i].models.includes(m.key))) return this.#configure(i);
+    const unitOf = (id) => (id === "value" ? this.paramUnit(s.spec.parameter) : SWEEP_QUANTITIES.find((q) => q.id === id)?.unit);
     const points = (rows) => {
       const pts = rows.map((r) => [quantity(r, x.value), quantity(r, y.value)]).filter(([a, b]) => a !== null && b !== null);
       pts.sort((p, q) => p[0] - q[0]);
-      return [pts.map((p) => p[0]), pts.map((p) => p[1])];
+      return [shownAll(pts.map((p) => p[0]), unitOf(x.value)), shownAll(pts.map((p) => p[1]), unitOf(y.value))];
     };
+    for (const m of measured) byModel[m.key] = m.pts;
     for (const m of s.spec.models) {
       const rows = s.rows.filter((r) => r.model === m);
       byModel[m] = points(rows);
@@ -296,7 +354,7 @@ export class SweepPanel {
   exportCsv() {
     const s = this.sweep;
     if (!s?.rows.length) return;
-    download(`${safeName(s.caseObj.name)}-sweep-${safeName(s.spec.parameter)}.csv`, sweepCsv(s.spec, s.rows), "text/csv");
+    download(`${safeName(s.caseObj.name)}-sweep-${safeName(s.spec.parameter)}.csv`, sweepCsv(s.spec, s.rows, this.paramUnit(s.spec.parameter)), "text/csv");
   }
 
   /** A link to the page that loads the case and runs this sweep. */

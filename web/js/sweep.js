@@ -8,10 +8,11 @@
 
 import { catalog, modelKeysFor, sweepInputs } from "./catalog.js";
 import { timeLeft } from "./eta.js";
+import { csvColumn } from "./export.js";
 
 /** What may vary (the engine's catalog: src/case/sweep.rs), with labels for people: [{ id, short, label }]. */
 export function sweepParameters() {
-  return sweepInputs().map((p) => ({ id: p.name, short: p.short, label: p.label }));
+  return sweepInputs().map((p) => ({ id: p.name, short: p.short, label: p.label, unit: p.unit }));
 }
 
 /** The models a sweep may run: those of the catalog that run on rotors. */
@@ -19,10 +20,10 @@ export function sweepModels() {
   return modelKeysFor("rotor");
 }
 
-/** The quantities of a sweep row, each with the formula shown beside it. */
+/** The quantities of a sweep row, each with the formula shown beside it (and its SI unit, `unit`, where it has one: units.js shows it). */
 export const SWEEP_QUANTITIES = [
-  { id: "thrust_n", short: "T", label: "mean thrust T (N)", get: (m) => m.mean_last_rev.thrust_n },
-  { id: "power_w", short: "P", label: "mean power P (W)", get: (m) => m.mean_last_rev.power_w },
+  { id: "thrust_n", short: "T", label: "mean thrust T (N)", unit: "N", get: (m) => m.mean_last_rev.thrust_n },
+  { id: "power_w", short: "P", label: "mean power P (W)", unit: "W", get: (m) => m.mean_last_rev.power_w },
   { id: "ct", short: "C_T", label: "C_T = T/(ρπR²(ΩR)²)", get: (m) => m.coefficients.ct },
   { id: "cp", short: "C_P", label: "C_P = P/(ρπR²(ΩR)³)", get: (m) => m.coefficients.cp },
   { id: "ct_over_solidity", short: "C_T/σ", label: "C_T/σ", get: (m) => m.coefficients.ct_over_solidity },
@@ -31,7 +32,7 @@ export const SWEEP_QUANTITIES = [
   { id: "ct_propeller", short: "C_T (propeller)", label: "propeller C_T = T/(ρn²D⁴)", get: (m) => m.coefficients.ct_propeller },
   { id: "cp_propeller", short: "C_P (propeller)", label: "propeller C_P = P/(ρn³D⁵)", get: (m) => m.coefficients.cp_propeller },
   { id: "efficiency", short: "η", label: "η = J C_T/C_P (axial flight)", get: (m) => m.coefficients.efficiency },
-  { id: "h_amplitude", short: "thrust harmonic amplitude", label: "thrust harmonic amplitude (N)", get: (m) => m.harmonics?.[0]?.thrust_amplitude_n },
+  { id: "h_amplitude", short: "thrust harmonic amplitude", label: "thrust harmonic amplitude (N)", unit: "N", get: (m) => m.harmonics?.[0]?.thrust_amplitude_n },
   { id: "h_phase", short: "thrust harmonic phase", label: "thrust harmonic phase (deg)", get: (m) => m.harmonics?.[0]?.thrust_phase_deg },
 ];
 
@@ -85,20 +86,26 @@ export function sweepConcurrency() {
 
 /**
  * The sweep's table as CSV: `#` lines with the formulas (the engine's `definitions`), then one
- * row per point and model (the columns of `ullt sweep --csv`).
+ * row per point and model (the columns of `ullt sweep --csv`, in SI; in another unit system
+ * the dimensional columns are in its units, named so: `thrust_lbf`, `axial_speed_ft_s`).
+ * `unit`: the SI unit of the input varied (catalog), "" for none.
  */
-export function sweepCsv(spec, rows) {
+export function sweepCsv(spec, rows, unit = "") {
   const defs = rows.find((r) => r.result?.coefficients?.definitions)?.result.coefficients.definitions ?? {};
   const lines = Object.keys(defs).sort().map((k) => `# ${k} = ${defs[k]}`);
-  const cols = ["thrust_n", "torque_nm", "power_w"];
+  const cols = [["thrust_n", "thrust", "N"], ["torque_nm", "torque", "N·m"], ["power_w", "power", "W"]].map(([key, base, si]) => ({ key, ...csvColumn(base, si) }));
   const coef = ["ct", "cq", "cp", "ct_over_solidity", "figure_of_merit", "advance_ratio_j", "ct_propeller", "cp_propeller", "efficiency", "collective_075r_deg"];
-  lines.push([spec.parameter, "model", ...cols, ...coef, "converged", "h0_per_rev", "h0_thrust_amplitude_n", "h0_thrust_phase_deg"].join(","));
+  // The input's column: its name with its unit suffix in the unit shown (`axial_speed_m_s` → `axial_speed_ft_s`).
+  const suffix = { m: "_m", "m/s": "_m_s" }[unit];
+  const input = suffix && spec.parameter.endsWith(suffix) ? csvColumn(spec.parameter.slice(0, -suffix.length), unit) : csvColumn(spec.parameter, null);
+  const amplitude = csvColumn("h0_thrust_amplitude", "N");
+  lines.push([input.name, "model", ...cols.map((c) => c.name), ...coef, "converged", "h0_per_rev", amplitude.name, "h0_thrust_phase_deg"].join(","));
   const num = (v) => (typeof v === "number" && Number.isFinite(v) ? String(v) : "");
   const sorted = [...rows].sort((a, b) => a.index - b.index || (a.model < b.model ? -1 : 1));
   for (const r of sorted) {
     const m = r.result;
     const h = m.harmonics?.[0];
-    lines.push([num(r.value), r.model, ...cols.map((c) => num(m.mean_last_rev[c])), ...coef.map((c) => num(m.coefficients[c])), String(!!m.convergence?.converged), num(h?.per_rev), num(h?.thrust_amplitude_n), num(h?.thrust_phase_deg)].join(","));
+    lines.push([num(input.value(r.value)), r.model, ...cols.map((c) => num(c.value(m.mean_last_rev[c.key]))), ...coef.map((c) => num(m.coefficients[c])), String(!!m.convergence?.converged), num(h?.per_rev), num(amplitude.value(h?.thrust_amplitude_n)), num(h?.thrust_phase_deg)].join(","));
   }
   return lines.join("\n") + "\n";
 }
