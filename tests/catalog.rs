@@ -350,7 +350,8 @@ fn every_presets_drag_table_is_in_the_catalog_with_its_source() {
 
 /// The SI unit a key's suffix names (`thrust_n` N, `lift_n_per_m` N/m), longest first.
 fn suffix_unit(key: &str) -> Option<&'static str> {
-    const SUFFIXES: [(&str, &str); 13] = [
+    const SUFFIXES: [(&str, &str); 14] = [
+        ("_nm_per_m", "N·m/m"),
         ("_n_per_m", "N/m"),
         ("_deg_per_m", "deg/m"),
         ("_m2_s", "m²/s"),

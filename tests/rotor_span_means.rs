@@ -82,3 +82,34 @@ fn hover_revolution_means_equal_the_last_step() {
         assert!(span.induced_inflow_m_s.iter().skip(1).all(|v| *v > 0.0), "{:?}", span.induced_inflow_m_s);
     }
 }
+
+/// Issue 26 item 6: `dT/dr` and `dQ/dr` (all blades, per unit radius) over the window, summed
+/// with the sections' widths, give the window's mean thrust and torque: every model, under a
+/// 2/rev pitch harmonic (so the window's steps differ), 1e-12 relative (the same terms
+/// summed in another order); and at each kept azimuth the step's own thrust and torque.
+#[test]
+fn thrust_and_torque_per_unit_radius_sum_to_the_means() {
+    use ullt::solver::LiftingSystem;
+    let mut c = rotor_preset("bo105-pitch-2p");
+    shrink(&mut c);
+    c.solver.revolutions = Some(2.0);
+    let rotor = ullt::driver::setup::rotor(&c).unwrap();
+    let width = &rotor.sections().width;
+    let close = |a: f64, b: f64, what: &str| assert!((a - b).abs() <= 1e-12 * b.abs(), "{what}: {a} vs {b}");
+    for model in [Model::Usll, Model::Ll, Model::Bemt, Model::Uvlm] {
+        let mut cm = c.clone();
+        cm.solver.models = vec![model];
+        let r = run_rotor(&cm, model);
+        let span = r.span_mean_last_rev.as_ref().expect("a full revolution ran");
+        assert_eq!(span.thrust_n_per_m.len(), width.len());
+        let sum = |v: &[f64]| v.iter().zip(width).map(|(x, w)| x * w).sum::<f64>();
+        close(sum(&span.thrust_n_per_m), r.mean_last_rev.thrust_n, &format!("{model:?} thrust"));
+        close(sum(&span.torque_nm_per_m), r.mean_last_rev.torque_nm, &format!("{model:?} torque"));
+        let n = r.time_s.len();
+        let last = span.at_azimuth.last().unwrap();
+        assert_eq!(last.time_s, r.time_s[n - 1], "the last sample is the last step");
+        close(sum(&last.thrust_n_per_m), r.thrust_n[n - 1], &format!("{model:?} last step's thrust"));
+        close(sum(&last.torque_nm_per_m), r.torque_nm[n - 1], &format!("{model:?} last step's torque"));
+        assert!(span.thrust_n_per_m.iter().all(|t| *t > 0.0), "{model:?}: every section lifts at 5 deg");
+    }
+}

@@ -106,6 +106,8 @@ fn units() -> UnitsEntry {
         ("lift_n_per_m", "N/m"),
         ("induced_angle_deg", "deg"),
         ("induced_inflow_m_s", "m/s"),
+        ("thrust_n_per_m", "N/m"),
+        ("torque_nm_per_m", "N·m/m"),
         ("wake_inflow_m_s", "m/s"),
     ]);
     UnitsEntry { fields, results }

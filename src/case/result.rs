@@ -141,6 +141,14 @@ pub struct SpanMeans {
     /// induced velocity normal to the section `ε V(r)` projected on the axis (`cos φ₀`);
     /// BEMT's annulus inflow `v`.
     pub induced_inflow_m_s: Vec<f64>,
+    /// Thrust per unit radius of all blades, `dT/dr` (N/m): summed with the sections'
+    /// widths, the window's mean thrust.
+    #[serde(default)]
+    pub thrust_n_per_m: Vec<f64>,
+    /// Torque per unit radius of all blades, `dQ/dr` (N m/m; profile drag included): summed
+    /// with the sections' widths, the window's mean torque.
+    #[serde(default)]
+    pub torque_nm_per_m: Vec<f64>,
     /// The same quantities at up to 36 azimuths of the last revolution (every step, or
     /// every few steps when a revolution has more than 36).
     #[serde(default)]
@@ -158,6 +166,10 @@ pub struct SpanSample {
     pub lift_n_per_m: Vec<f64>,
     pub induced_angle_deg: Vec<f64>,
     pub induced_inflow_m_s: Vec<f64>,
+    #[serde(default)]
+    pub thrust_n_per_m: Vec<f64>,
+    #[serde(default)]
+    pub torque_nm_per_m: Vec<f64>,
 }
 
 /// One model's rotor result.

@@ -27,8 +27,10 @@ use glam::{DMat3, DVec3};
 use std::f64::consts::PI;
 
 /// A rotor's spanwise loads of one step: circulation (m²/s), lift (N/m), induced angle
-/// (deg, positive down) and induced inflow (m/s, positive down), per section.
-pub(crate) type Span = [Vec<f64>; 4];
+/// (deg, positive down), induced inflow (m/s, positive down), and the thrust (N/m) and
+/// torque (N m/m) per unit radius of all blades, per section (their sum weighted by the
+/// sections' widths is the step's thrust and torque).
+pub(crate) type Span = [Vec<f64>; 6];
 
 /// One step's totals: time (s) at its end; thrust (rotor) or lift (wing) (N); torque
 /// (N m, 0 for a wing).
@@ -124,7 +126,8 @@ impl Body for Rotor {
                 -eps[j] * speed[j] * libm::cos(phi0)
             })
             .collect();
-        Some([gamma, loads.lift.clone(), degrees_down(eps), inflow])
+        let (thrust, torque) = self.per_unit_radius(loads);
+        Some([gamma, loads.lift.clone(), degrees_down(eps), inflow, thrust, torque])
     }
 
     fn view(&self) -> System<'_> {
@@ -279,8 +282,13 @@ impl Stepper for Bemt {
     }
     fn span(&self) -> Option<Span> {
         let Sections { circulation, lift, induced_angle_deg } = self.sections();
-        let inflow = self.last.sections.iter().map(|x| x.induced_axial).collect();
-        Some([circulation, lift, induced_angle_deg, inflow])
+        let secs = &self.last.sections;
+        let inflow = secs.iter().map(|x| x.induced_axial).collect();
+        // All blades, as `rotor_loads` sums them (`nb · thrust · w`).
+        let nb = self.system.blades as f64;
+        let thrust = secs.iter().map(|x| nb * x.thrust).collect();
+        let torque = secs.iter().map(|x| nb * x.torque).collect();
+        Some([circulation, lift, induced_angle_deg, inflow, thrust, torque])
     }
     fn wake_inflow(&self) -> f64 {
         self.mean_induced_axial()

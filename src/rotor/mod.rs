@@ -243,6 +243,15 @@ impl Rotor {
         }
         (nb * thrust, nb * torque)
     }
+
+    /// The thrust (N/m) and torque (N m/m) per unit radius of all blades at each section:
+    /// the terms of [`Self::totals`] before the widths, `N_b F_z` and `−N_b (x × F)_z`.
+    pub fn per_unit_radius(&self, loads: &StepLoads) -> (Vec<f64>, Vec<f64>) {
+        let nb = self.blades as f64;
+        let thrust = loads.force.iter().map(|f| nb * f.z).collect();
+        let torque = loads.at.iter().zip(&loads.force).map(|(x, f)| -nb * x.cross(*f).z).collect();
+        (thrust, torque)
+    }
 }
 
 impl LiftingSystem for Rotor {

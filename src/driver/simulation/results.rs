@@ -104,17 +104,19 @@ fn scales(sys: &Rotor, collective_075r_deg: f64) -> RotorScales {
 /// The spanwise means over the last full window and its sampled azimuths (`None` before one).
 fn span_means(sim: &Simulation, sys: &Rotor) -> Option<Box<SpanMeans>> {
     let span = &sim.revolutions.span;
-    let [g, l, a, v] = span.last.clone()?;
+    let [g, l, a, v, dt, dq] = span.last.clone()?;
     let at_azimuth = span
         .last_samples
         .iter()
-        .map(|(psi, t, [g, l, a, v])| SpanSample {
+        .map(|(psi, t, [g, l, a, v, dt, dq])| SpanSample {
             azimuth_deg: *psi,
             time_s: *t,
             circulation_m2_s: g.clone(),
             lift_n_per_m: l.clone(),
             induced_angle_deg: a.clone(),
             induced_inflow_m_s: v.clone(),
+            thrust_n_per_m: dt.clone(),
+            torque_nm_per_m: dq.clone(),
         })
         .collect();
     Some(Box::new(SpanMeans {
@@ -123,6 +125,8 @@ fn span_means(sim: &Simulation, sys: &Rotor) -> Option<Box<SpanMeans>> {
         lift_n_per_m: l,
         induced_angle_deg: a,
         induced_inflow_m_s: v,
+        thrust_n_per_m: dt,
+        torque_nm_per_m: dq,
         at_azimuth,
     }))
 }

@@ -63,17 +63,18 @@ impl Window {
 }
 
 /// Spanwise sums over the window in progress (rotor): circulation, lift, induced angle
-/// (deg), induced inflow (m/s) per section; and their means over the last full window.
+/// (deg), induced inflow (m/s), thrust and torque per unit radius per section (`Span`); and
+/// their means over the last full window.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct SpanAverages {
-    sums: [Vec<f64>; 4],
+    sums: [Vec<f64>; 6],
     count: usize,
-    pub last: Option<[Vec<f64>; 4]>,
+    pub last: Option<[Vec<f64>; 6]>,
     /// Every `stride`-th step of the window in progress: (azimuth (deg, 0–360), time (s),
     /// values).
-    samples: Vec<(f64, f64, [Vec<f64>; 4])>,
+    samples: Vec<(f64, f64, [Vec<f64>; 6])>,
     /// The samples of the last full window.
-    pub last_samples: Vec<(f64, f64, [Vec<f64>; 4])>,
+    pub last_samples: Vec<(f64, f64, [Vec<f64>; 6])>,
     /// Steps between two samples (at most [`super::SPAN_SAMPLES_PER_REV`] per revolution).
     stride: usize,
 }
@@ -83,7 +84,7 @@ impl SpanAverages {
         Self { stride: steps_per_rev.div_ceil(super::SPAN_SAMPLES_PER_REV).max(1), ..Self::default() }
     }
 
-    pub fn add(&mut self, azimuth_deg: f64, t: f64, step: [Vec<f64>; 4]) {
+    pub fn add(&mut self, azimuth_deg: f64, t: f64, step: [Vec<f64>; 6]) {
         if (self.count + 1).is_multiple_of(self.stride.max(1)) {
             self.samples.push((azimuth_deg, t, step.clone()));
         }
