@@ -1,7 +1,8 @@
 //! Issue 26 item 6: the spanwise CSV (Export, Spanwise (CSV)). One row per model and section,
 //! the units in the header; every column is the result JSON's own numbers, written in full
 //! (String(x), which reads back to the same double): a rotor's means over each model's
-//! analysis window (span_mean_last_rev: r/R, circulation, lift, induced angle and inflow) with
+//! analysis window (span_mean_last_rev: r/R, circulation, lift, induced angle and inflow,
+//! dT/dr and dQ/dr of all blades) with
 //! the section's radius r_m; a wing's last step (y_m, circulation, lift).
 import { test } from "node:test";
 import assert from "node:assert/strict";
@@ -51,7 +52,7 @@ test("the spanwise CSV is the result JSON's spanwise numbers, units in the heade
     const { name, text } = await download(p, "#export-span-csv-btn");
     assert.equal(name, "bo105-hover-spanwise.csv");
     const csv = parse(text);
-    assert.deepEqual(csv.head, ["model", "r_over_radius", "r_m", "circulation_m2_s", "lift_n_per_m", "induced_angle_deg", "induced_inflow_m_s"]);
+    assert.deepEqual(csv.head, ["model", "r_over_radius", "r_m", "circulation_m2_s", "lift_n_per_m", "induced_angle_deg", "induced_inflow_m_s", "thrust_n_per_m", "torque_nm_per_m"]);
     assert.match(csv.comments[0], /^# case "bo105-hover": spanwise means over each model's analysis window \(the result's span_mean_last_rev\)/);
     assert.deepEqual([...new Set(csv.rows.map((r) => r[0]))], Object.keys(json.models), "every model, in the result's order");
     const cells = checkColumns(csv, json, (e) => ({
@@ -61,8 +62,10 @@ test("the spanwise CSV is the result JSON's spanwise numbers, units in the heade
       lift_n_per_m: e.span_mean_last_rev.lift_n_per_m,
       induced_angle_deg: e.span_mean_last_rev.induced_angle_deg,
       induced_inflow_m_s: e.span_mean_last_rev.induced_inflow_m_s,
+      thrust_n_per_m: e.span_mean_last_rev.thrust_n_per_m,
+      torque_nm_per_m: e.span_mean_last_rev.torque_nm_per_m,
     }));
-    assert.equal(cells, Object.keys(json.models).length * 8 * 6);
+    assert.equal(cells, Object.keys(json.models).length * 8 * 8);
 
     // A wing: its last step against y.
     await choosePreset(p, "wing-elliptic");

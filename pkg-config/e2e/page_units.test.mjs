@@ -78,6 +78,23 @@ test("units: shown everywhere, typed exactly, the case and the link SI", { timeo
     assert.equal(c.operation.axial_speed_m_s, 15.24);
     assert.equal(c.operation.rpm, 500 * (30 / Math.PI), "rad/s: times the double nearest 30/π");
 
+    // The engine's range error at a field shown in inches adds the range in inches.
+    await fillField(a, "rotor.radius_m", "0.1");
+    await a.waitForFunction(() => document.querySelector('.field[data-path="rotor.radius_m"] .field-error').textContent !== "");
+    assert.match(await a.locator('.field[data-path="rotor.radius_m"] .field-error').textContent(), /\(accepted: \[0\.393701, 1968\.5\] in\)$/);
+
+    // The sweep: its range typed in ft/s goes to the engine (and the link) as SI values; its axes in US units.
+    await a.selectOption("#sweep-param", "axial_speed_m_s");
+    assert.equal(await a.locator("#sweep-unit").textContent(), "ft/s");
+    await a.fill("#sweep-start", "0");
+    await a.fill("#sweep-stop", "100");
+    await a.fill("#sweep-step", "50");
+    assert.equal(await a.evaluate(() => window.ulltPage.sweepPanel.spec().range), "0,15.24,30.48");
+    const sweepAxes = await a.evaluate(() => window.ulltPage.sweepPanel.plots.map((p) => [p.spec.xLabel, p.spec.yLabel]));
+    assert.equal(sweepAxes[0][0], "Axial speed V∞ (ft/s)");
+    await a.selectOption("#sweep-plot-a .sweep-y", "thrust_n");
+    assert.equal(await a.evaluate(() => window.ulltPage.sweepPanel.plots[0].spec.yLabel), "mean thrust T (lbf)");
+
     // Back to the preset, a light run, in US units (inches).
     await choosePreset(a, "apc-10x7sf");
     await lightenRotorCase(a, { sections: "8", revolutions: "2", azimuthStepDeg: "15", wakeRevolutions: "1" });
@@ -115,7 +132,7 @@ test("units: shown everywhere, typed exactly, the case and the link SI", { timeo
     const last = hist.at(-2).split(",");
     assert.equal(Number(last[head.indexOf(`${models[0]}_thrust_lbf`)]), res[models[0]].thrust_n.at(-1) / LBF);
     const span = (await download(a, "#export-span-csv-btn")).split("\n");
-    assert.equal(span[1], "model,r_over_radius,r_in,circulation_ft2_s,lift_lbf_per_in,induced_angle_deg,induced_inflow_ft_s");
+    assert.equal(span[1], "model,r_over_radius,r_in,circulation_ft2_s,lift_lbf_per_in,induced_angle_deg,induced_inflow_ft_s,thrust_lbf_per_in,torque_lbf_in_per_in");
     const json = JSON.parse(await download(a, "#export-json-btn"));
     assert.equal(json.models[models[0]].mean_last_rev.thrust_n, res[models[0]].mean_last_rev.thrust_n, "the result JSON is SI");
 

@@ -192,7 +192,9 @@ export class CaseForm {
       // A field deeper than any control (a table row: rotor.chord_table_m[2][0]) keeps
       // its own path in the message so the row can be found.
       const full = normalizePath(e.field ?? "");
-      if (f && !(f.inChoice && !f.isActive())) f.showEngineError(p === full ? fieldMessage(e) : errorText(e));
+      // The engine writes SI; a field shown in another unit adds its range in that unit.
+      const inUnit = f?.si && shownUnit(f.si) !== f.si && f.item.range ? ` (${f.item.range})` : "";
+      if (f && !(f.inChoice && !f.isActive())) f.showEngineError((p === full ? fieldMessage(e) : errorText(e)) + inUnit);
       else orphans.push(e);
     }
     return orphans;

@@ -62,13 +62,21 @@ export function historiesCsv(models) {
 }
 
 /** The spanwise columns of a rotor's `span_mean_last_rev` and a wing's last step: [result key, column base, SI unit]. */
-const SPAN_COLUMNS = [["circulation_m2_s", "circulation", "m²/s"], ["lift_n_per_m", "lift", "N/m"], ["induced_angle_deg", "induced_angle_deg", null], ["induced_inflow_m_s", "induced_inflow", "m/s"]];
+const SPAN_COLUMNS = [
+  ["circulation_m2_s", "circulation", "m²/s"],
+  ["lift_n_per_m", "lift", "N/m"],
+  ["induced_angle_deg", "induced_angle_deg", null],
+  ["induced_inflow_m_s", "induced_inflow", "m/s"],
+  ["thrust_n_per_m", "thrust", "N/m"], // dT/dr, all blades
+  ["torque_nm_per_m", "torque", "N·m/m"], // dQ/dr, all blades
+];
 
 /**
  * The spanwise results of every model as one CSV table, one row per model and section: a
  * rotor's means over the model's analysis window (the result's `span_mean_last_rev`: r/R,
- * the section's radius `r_m`, circulation, lift, induced angle and inflow), a wing's last
- * step (`y_m`, circulation, lift); the unit shown in each column's name. A model without
+ * the section's radius `r_m`, circulation, lift, induced angle and inflow, dT/dr and dQ/dr
+ * of all blades), a wing's last step (`y_m`, circulation, lift); the unit shown in each
+ * column's name. A model without
  * spanwise means (a run shorter than its window) is named in a `#` line.
  * @param {Record<string, object>} models model key → result object
  * @param {string} caseName the case's name, for the first line

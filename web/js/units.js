@@ -45,6 +45,9 @@ export const UNITS = {
   "ft²/s": { si: "m²/s", factor: F([FT, FT]) },
   "lbf/ft": { si: "N/m", factor: F([LBF], [FT]) },
   "lbf/in": { si: "N/m", factor: F([LBF], [IN]) },
+  // torque per unit radius: N·m/m (a force, written as what it is)
+  "lbf·ft/ft": { si: "N·m/m", factor: F([LBF]) },
+  "lbf·in/in": { si: "N·m/m", factor: F([LBF]) },
   "deg/ft": { si: "deg/m", factor: F([], [FT]) },
   "deg/in": { si: "deg/m", factor: F([], [IN]) },
   "rad/s": { si: "rpm", irrational: 30 / Math.PI },
@@ -53,8 +56,8 @@ export const UNITS = {
 /** The unit each system shows for an SI unit (absent: shown as it is). */
 const SYSTEM_UNITS = {
   si: {},
-  "us-ft": { m: "ft", N: "lbf", "N·m": "lbf·ft", W: "hp", "m/s": "ft/s", "kg/m^3": "slug/ft³", "m²/s": "ft²/s", "N/m": "lbf/ft", "deg/m": "deg/ft" },
-  "us-in": { m: "in", N: "lbf", "N·m": "lbf·in", W: "hp", "m/s": "ft/s", "kg/m^3": "slug/ft³", "m²/s": "ft²/s", "N/m": "lbf/in", "deg/m": "deg/in" },
+  "us-ft": { m: "ft", N: "lbf", "N·m": "lbf·ft", W: "hp", "m/s": "ft/s", "kg/m^3": "slug/ft³", "m²/s": "ft²/s", "N/m": "lbf/ft", "N·m/m": "lbf·ft/ft", "deg/m": "deg/ft" },
+  "us-in": { m: "in", N: "lbf", "N·m": "lbf·in", W: "hp", "m/s": "ft/s", "kg/m^3": "slug/ft³", "m²/s": "ft²/s", "N/m": "lbf/in", "N·m/m": "lbf·in/in", "deg/m": "deg/in" },
 };
 
 /** How an SI unit is written for people (the catalog writes kg/m^3). */
@@ -204,6 +207,6 @@ export function withUnit(label, si) {
 
 /** A CSV column's unit suffix: "N·m" → "nm", "lbf·ft" → "lbf_ft", "ft/s" → "ft_s", "slug/ft³" → "slug_ft3". */
 export function columnUnit(u) {
-  const fixed = { "N·m": "nm", "m²/s": "m2_s", "ft²/s": "ft2_s", "kg/m^3": "kg_m3", "slug/ft³": "slug_ft3", "N/m": "n_per_m", "lbf/ft": "lbf_per_ft", "lbf/in": "lbf_per_in" };
+  const fixed = { "N·m/m": "nm_per_m", "lbf·ft/ft": "lbf_ft_per_ft", "lbf·in/in": "lbf_in_per_in", "N·m": "nm", "m²/s": "m2_s", "ft²/s": "ft2_s", "kg/m^3": "kg_m3", "slug/ft³": "slug_ft3", "N/m": "n_per_m", "lbf/ft": "lbf_per_ft", "lbf/in": "lbf_per_in" };
   return fixed[u] ?? u.replace(/·/g, "_").replace(/\//g, "_").toLowerCase();
 }

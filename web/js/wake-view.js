@@ -4,6 +4,7 @@
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import { formatQuantity } from "./numbers.js";
+import { shownUnitText } from "./units.js";
 
 // Diverging map (Moreland's cool-warm), from −1 (blue) through grey to +1 (red).
 const STOPS = [
@@ -174,8 +175,10 @@ export class WakeView {
     // A free wake grows while it runs: each new wake is framed again until the person moves the view.
     if (!this.framed || !this.userMoved) this.frame(d);
     this.legend.hidden = false;
-    this.legend.querySelector("#legend-max").textContent = "≥ +" + formatQuantity(gmax, "circulation");
-    this.legend.querySelector("#legend-min").textContent = "≤ −" + formatQuantity(gmax, "circulation");
+    // In the unit system chosen (units.js); the VTK export stays SI.
+    this.legend.querySelector(".legend-title").textContent = `Γ (${shownUnitText("m²/s")})`;
+    this.legend.querySelector("#legend-max").textContent = "≥ +" + formatQuantity(gmax, "circulation", "m²/s");
+    this.legend.querySelector("#legend-min").textContent = "≤ −" + formatQuantity(gmax, "circulation", "m²/s");
     this.render();
     return true;
   }
