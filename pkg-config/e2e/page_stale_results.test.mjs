@@ -43,7 +43,13 @@ test("results out of date after an edit; Run's reasons next to it, linked", { ti
     // Invalid fields: the reasons sit next to Run, in the form's order, each a link.
     await fillField(p, "rotor.radius_m", "-2");
     await fillField(p, "solver.tolerance", "abc");
-    await p.waitForFunction(() => !document.querySelector("#run-errors").hidden, null, { timeout: 1000 });
+    // The form validates 120 ms after the last input, so it may have seen the first field
+    // alone: wait for both reasons (under load it read "1 value to fix" once).
+    await p.waitForFunction(
+      () => !document.querySelector("#run-errors").hidden && /2 values to fix/.test(document.querySelector("#run-errors").textContent),
+      null,
+      { timeout: 3000 },
+    );
     assert.equal(await p.isDisabled("#run-btn"), true);
     const box = await p.evaluate(() => {
       const run = document.querySelector("#run-btn").getBoundingClientRect();
