@@ -22,9 +22,10 @@
 use super::setup;
 use super::Engine;
 use crate::case::validate::{CaseError, MAX_MEMORY_BYTES, MAX_RUN_SECONDS};
-use crate::case::{Case, Model, WakeKind, DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_TREE_THETA};
+use crate::case::{Case, FreeWakeMethod, Model, WakeKind, DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_TREE_THETA};
 use crate::solver::SectionModel;
 use crate::wake::lattice::{groups, Merging};
+use crate::wake::model::{INNER_ITERATIONS, ROLL_UP_AGE, ROOT_BANDS};
 use crate::wake::tree::TreeSettings;
 use serde::Serialize;
 
@@ -330,9 +331,13 @@ fn estimate_lifting_line(case: &Case, model: SectionModel) -> CostEstimate {
     let mut est = CostEstimate { steps: z.steps as u64, ..CostEstimate::default() };
     let (n, rows) = (z.n, z.rows as f64);
     let lattice_bytes = rows * (n + 1.0) * 24.0 * 2.0 + rows * n * 8.0;
-    match s.wake {
-        WakeKind::Prescribed => prescribed_work(&mut est, &z, &sampling, g),
-        WakeKind::Free => free_work(&mut est, case, &z, &sampling),
+    match (s.wake, relaxed(case)) {
+        (WakeKind::Prescribed, _) => prescribed_work(&mut est, &z, &sampling, g),
+        (WakeKind::Free, true) => {
+            prescribed_work(&mut est, &z, &sampling, g);
+            relaxation_work(&mut est, case, &z);
+        }
+        (WakeKind::Free, false) => free_work(&mut est, case, &z, &sampling),
     }
     est.memory_bytes += lattice_bytes;
     let steps_f = z.steps as f64;
@@ -362,6 +367,34 @@ fn prescribed_work(est: &mut CostEstimate, z: &Sizes, p: &Sampling, g: f64) {
     let (products, stored) = if z.shed { (g + 1.0, 2.0 * g + 1.0) } else { (g, g) };
     est.multiply_adds = z.steps as f64 * products * np * z.n;
     est.memory_bytes = stored * np * z.n * 8.0;
+}
+
+/// True for a rotor whose free wake is relaxed (`solver.free_wake_method` `"relaxation"`).
+fn relaxed(case: &Case) -> bool {
+    matches!(case, Case::Rotor(c) if c.solver.wake == WakeKind::Free && setup::free_wake_method(c) == FreeWakeMethod::Relaxation)
+}
+
+/// The relaxed wake's own work beside a prescribed wake's (its kernels are built once per
+/// update, as a prescribed wake's once per revolution): every revolution
+/// [`INNER_ITERATIONS`] velocity evaluations by the tree code at its free nodes (a point
+/// per band and age, [`ROOT_BANDS`] + 1 bands, over the free rows), from every blade's
+/// filaments, a far-wake row a filament per band and its rung, merged beyond the free rows
+/// (about a third of the rows left), the near wake's rows whole; the tree's work per target
+/// as a time-marched rotor free wake's ([`rotor_free_wake_density`]): 103 s for the 12
+/// revolutions `bo105-hover` took, against 113 s measured on this machine under load.
+fn relaxation_work(est: &mut CostEstimate, case: &Case, z: &Sizes) {
+    let Case::Rotor(c) = case else { return };
+    let (n, rows, spr) = (z.n, z.rows as f64, z.steps_per_rev as f64);
+    let bands = ROOT_BANDS as f64 + 1.0;
+    let free_rows = (c.solver.free_wake_revolutions.unwrap_or(DEFAULT_FREE_WAKE_REVOLUTIONS) * spr).round().min(rows);
+    let near = (ROLL_UP_AGE / (2.0 * std::f64::consts::PI) * spr).round();
+    let targets = bands * free_rows;
+    let far = (rows - free_rows).max(0.0) / 3.0;
+    let sources = ((free_rows + far) * 2.0 * bands + near * (2.0 * n + 1.0)) * z.blades;
+    let theta = c.solver.tree_theta.unwrap_or(DEFAULT_TREE_THETA);
+    let density = rotor_free_wake_density(n, spr);
+    let per_update = targets * if theta > 0.0 { tree_work(theta, sources, density) } else { sources };
+    est.direct_evaluations += z.revolutions.max(1.0) * INNER_ITERATIONS as f64 * per_update;
 }
 
 /// A free wake's work: the direct sums on the blade every step, and the free rows' nodes

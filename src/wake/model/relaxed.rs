@@ -417,7 +417,11 @@ impl WakeModel for RelaxedWake {
         self.shed += 1;
         self.since += 1;
         if std::mem::take(&mut self.renew) {
-            renew_start_rows(lattice, self.shed, self.momentum.window);
+            // Every row older than a revolution carries the last revolution's circulation:
+            // the wake of the periodic state this solver looks for, not the history of its
+            // iterations (which a relaxed wake is not: kept, it held the coupled residual
+            // at 7.5e-4 R on `bo105-hover`).
+            renew_start_rows(lattice, self.shed.min(self.momentum.window), self.momentum.window);
         }
         if self.table.is_none() {
             let gammas: Vec<&[f64]> = lattice.rows.iter().map(|r| r.gamma.as_slice()).collect();
