@@ -109,5 +109,9 @@ fn measured_references_are_the_described_ones() {
         }
         with += usize::from(!p.measured.is_empty());
     }
-    assert_eq!(with, 4, "bo105-hover, apc-10x7sf, knight-hefner-4b and caradonna-tung carry measurements");
+    assert_eq!(
+        with, 7,
+        "bo105-hover, apc-10x7sf, apc-10x7sf-uiuc, apc-16x8e, apc-4.2x4, knight-hefner-4b and caradonna-tung carry \
+         measurements"
+    );
 }

@@ -43,11 +43,13 @@ fn ideal_rotor(theta_tip: f64, climb: f64, blades: u32, drag: [f64; 3]) -> Rotor
         axial_speed: climb,
         rho: RHO,
         speed_of_sound: 340.0,
+        dynamic_viscosity: 1.8e-5,
         compressibility: false,
         pitch_harmonics: vec![],
         flap_harmonics: vec![],
         sections: 200,
-    });
+    })
+    .unwrap();
     for j in 0..rotor.r.len() {
         rotor.pitch[j] = theta_tip * RADIUS / rotor.r[j];
     }

@@ -2,21 +2,18 @@
 //! form, rows `[r/R, c/R, β_deg]` with β the absolute pitch, is the same blade (chord and
 //! pitch at every node and section, 1e-12) as the equivalent case in metres with a twist
 //! relative to the collective; the collective is an offset on β; the root and tip rules;
-//! refusals naming field, value and range; the `apc-10x7sf` preset's geometry equals the
-//! cited UIUC file (1e-12) and its airfoil is the least-squares line through the cited
-//! polar; a sweep point of the preset equals the single run of its case, bit for bit.
+//! refusals naming field, value and range; the `apc-10x7sf-uiuc` preset's geometry equals
+//! the cited UIUC file (1e-12); a sweep point of the preset (its polars by Reynolds number)
+//! equals the single run of its case, bit for bit.
 
 mod common;
 use common::*;
 use serde_json::{json, Value};
-use ullt::case::presets::{
-    apc_10x7sf_airfoil, naca_4412_linear_fit, APC_10X7SF_DIAMETER_M, APC_10X7SF_GEOMETRY, APC_10X7SF_J,
-    NACA_4412_FIT_ALPHA_DEG, NACA_4412_RE_80K,
-};
+use ullt::case::presets::{APC_10X7SF_DIAMETER_M, APC_10X7SF_GEOMETRY, APC_10X7SF_J};
 use ullt::case::result::ModelResult;
 use ullt::case::sweep::Parameter;
 use ullt::case::validate::{parse_case, CaseError};
-use ullt::case::{Airfoil, Camber, Case, Drag, Model, RotorCase};
+use ullt::case::{Case, Model, RotorCase};
 use ullt::driver::setup;
 use ullt::rotor::Rotor;
 
@@ -62,7 +59,7 @@ fn in_metres(c: &RotorCase) -> RotorCase {
 
 #[test]
 fn a_uiuc_table_is_the_blade_in_metres_with_a_relative_twist() {
-    let c = rotor_preset("apc-10x7sf");
+    let c = rotor_preset("apc-10x7sf-uiuc");
     same_blade(&blade(&c), &blade(&in_metres(&c)), "UIUC table vs metres");
     // The blade's pitch is β itself: at a section centre inside a table interval, the
     // linear interpolation of β written here.
@@ -85,7 +82,7 @@ fn a_uiuc_table_is_the_blade_in_metres_with_a_relative_twist() {
 fn a_linear_blade_as_a_uiuc_table_is_the_linear_blade() {
     // Constant chord 0.1 R, twist −20°/R zero at 0.75 R, collective 12°, cutout 0.2 R: as a
     // table, β = 12 − 20 (r/R − 0.75) at 9 stations (linear, so interpolation is exact).
-    let mut lin = rotor_preset("apc-10x7sf");
+    let mut lin = rotor_preset("apc-10x7sf-uiuc");
     let big_r = lin.rotor.radius_m;
     lin.rotor.geometry_table = None;
     lin.rotor.root_cutout_m = Some(0.2 * big_r);
@@ -93,7 +90,7 @@ fn a_linear_blade_as_a_uiuc_table_is_the_linear_blade() {
     lin.rotor.twist_deg_per_m = Some(-20.0 / big_r);
     lin.rotor.twist_zero_station_m = Some(0.75 * big_r);
     lin.operation.collective_deg = Some(12.0);
-    let mut table = rotor_preset("apc-10x7sf");
+    let mut table = rotor_preset("apc-10x7sf-uiuc");
     table.rotor.geometry_table =
         Some((0..=8).map(|i| 0.2 + 0.1 * i as f64).map(|s| [s, 0.1, 12.0 - 20.0 * (s - 0.75)]).collect());
     table.rotor.root_cutout_m = Some(0.2 * big_r);
@@ -102,7 +99,7 @@ fn a_linear_blade_as_a_uiuc_table_is_the_linear_blade() {
 
 #[test]
 fn the_collective_is_an_offset_on_beta() {
-    let c = rotor_preset("apc-10x7sf");
+    let c = rotor_preset("apc-10x7sf-uiuc");
     let base = blade(&c);
     let mut offset = c.clone();
     offset.operation.collective_deg = Some(2.5);
@@ -119,7 +116,7 @@ fn the_collective_is_an_offset_on_beta() {
 
 #[test]
 fn a_table_short_of_the_tip_holds_its_last_row_and_a_cutout_outboard_cuts_it() {
-    let mut c = rotor_preset("apc-10x7sf");
+    let mut c = rotor_preset("apc-10x7sf-uiuc");
     let big_r = c.rotor.radius_m;
     let mut g = APC_10X7SF_GEOMETRY.to_vec();
     g.pop(); // ends at r/R = 0.95
@@ -141,7 +138,7 @@ fn a_table_short_of_the_tip_holds_its_last_row_and_a_cutout_outboard_cuts_it() {
 
 /// The preset's JSON with `edit` applied.
 fn edited(edit: impl FnOnce(&mut Value)) -> String {
-    let mut v = serde_json::to_value(Case::Rotor(rotor_preset("apc-10x7sf"))).unwrap();
+    let mut v = serde_json::to_value(Case::Rotor(rotor_preset("apc-10x7sf-uiuc"))).unwrap();
     edit(&mut v);
     serde_json::to_string(&v).unwrap()
 }
@@ -232,7 +229,7 @@ fn uiuc_rows(file: &str) -> Vec<Vec<f64>> {
 
 #[test]
 fn the_apc_preset_is_the_cited_uiuc_propeller() {
-    let c = rotor_preset("apc-10x7sf");
+    let c = rotor_preset("apc-10x7sf-uiuc");
     let rows = uiuc_rows("apcsf_10x7_geom.txt");
     let g = c.rotor.geometry_table.as_ref().unwrap();
     assert_eq!(g.len(), rows.len());
@@ -248,7 +245,7 @@ fn the_apc_preset_is_the_cited_uiuc_propeller() {
     let measured = uiuc_rows("apcsf_10x7_kt0831_5003.txt");
     let row = measured.iter().find(|r| r[0] == APC_10X7SF_J).expect("J is a measured point");
     // The preset's measured references (the page's "measured" rows) are that row: C_T, C_P, η.
-    let preset = ullt::case::presets::presets().into_iter().find(|p| p.name == "apc-10x7sf").unwrap();
+    let preset = ullt::case::presets::presets().into_iter().find(|p| p.name == "apc-10x7sf-uiuc").unwrap();
     let by = |path: &str| preset.measured.iter().find(|m| m.result == path).map(|m| m.value);
     assert_eq!(by("coefficients.ct_propeller"), Some(row[1]));
     assert_eq!(by("coefficients.cp_propeller"), Some(row[2]));
@@ -260,39 +257,10 @@ fn the_apc_preset_is_the_cited_uiuc_propeller() {
 }
 
 #[test]
-fn the_apc_airfoil_is_the_least_squares_line_through_the_cited_polar() {
-    let (a0, alpha0_deg) = naca_4412_linear_fit();
-    let Airfoil::Linear {
-        lift_slope_per_rad,
-        camber: Camber::ZeroLiftAngleDeg(zero_lift_deg),
-        drag: Drag::TableClCd(table),
-    } = apc_10x7sf_airfoil()
-    else {
-        panic!("a linear airfoil with a drag table")
-    };
-    assert_eq!((lift_slope_per_rad, zero_lift_deg), (a0, alpha0_deg));
-    // The normal equations: residuals sum to zero and are orthogonal to α.
-    let [lo, hi] = NACA_4412_FIT_ALPHA_DEG;
-    let pts: Vec<[f64; 3]> = NACA_4412_RE_80K.iter().copied().filter(|r| r[0] >= lo && r[0] <= hi).collect();
-    assert_eq!(pts.len(), 21);
-    let res: Vec<f64> = pts.iter().map(|r| r[1] - a0 * (r[0] - alpha0_deg).to_radians()).collect();
-    let s0: f64 = res.iter().sum();
-    let s1: f64 = res.iter().zip(&pts).map(|(e, r)| e * r[0].to_radians()).sum();
-    assert!(s0.abs() < 1e-12 && s1.abs() < 1e-12, "normal equations: {s0:e}, {s1:e}");
-    let largest = res.iter().fold(0.0f64, |m, e| m.max(e.abs()));
-    assert!(largest < 0.035, "the polar is straight over the fit range (largest residual {largest})");
-    println!("NACA 4412, Re 80k: a0 = {a0:.4} /rad, alpha_L0 = {alpha0_deg:.3} deg, largest residual {largest:.4}");
-    assert!((a0 - 6.3928).abs() < 1e-4 && (alpha0_deg + 3.728).abs() < 1e-3, "the numbers the doc comment states");
-    // The drag table is the same polar's (c_l, c_d), c_l increasing.
-    assert_eq!(table.len(), NACA_4412_RE_80K.len());
-    assert!(table.windows(2).all(|w| w[1][0] > w[0][0]));
-}
-
-#[test]
 fn a_sweep_point_of_the_apc_preset_is_its_single_run() {
     // `ullt sweep --vary j=...` on the preset (shrunk: 10 sections, 10° steps, 2
     // revolutions) against `driver::run_case` of each point's case, bit for bit.
-    let mut c = rotor_preset("apc-10x7sf");
+    let mut c = rotor_preset("apc-10x7sf-uiuc");
     c.solver.models = vec![Model::Usll, Model::Bemt];
     c.solver.sections = 10;
     c.solver.azimuth_step_deg = Some(10.0);

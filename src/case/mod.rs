@@ -7,6 +7,7 @@
 //! `DEFAULT_ROTOR_WAKE_SHAPE`: it accepts exactly the shapes the driver builds); the run
 //! driver (`driver`) turns a case into engine inputs.
 
+pub mod apc_file;
 pub mod catalog;
 pub mod polar_file;
 pub mod polars;

@@ -23,6 +23,19 @@
 //!   curve at the post-stall c_l, 0.009, which is wrong there.) Its drag below stall is
 //!   Siemens' interpolation of the same report's c_l–c_d curve, the one the presets use
 //!   as `NACA_23012_DRAG_RE_3E6`.
+//!
+//! ## Polar sets (polars by Reynolds number, `polar_name` too)
+//!
+//! * `naca4412-xflr5-ncrit6` (Re 3 × 10⁴ … 5 × 10⁵, 10 polars), `clarky-xflr5-ncrit7`
+//!   (Re 3 × 10⁴ … 5 × 10⁵, 10 polars), `e63-xflr5-ncrit6` (Re 3 × 10⁴ … 3 × 10⁶, 12 polars):
+//!   **computed**, XFLR5 v6.61 at M = 0, free transition, every file of
+//!   `webgui/airfoil_polars/{naca4412_Ncrit=6, clark_y_Ncrit=7, eppler_e63_Ncrit=6}/` of
+//!   github.com/pavanandrea/qprop.c (MIT licence, © 2025 Andrea Pavan; commit 242decd), the
+//!   sets that repository's validation runs on the APC propellers with. The files are
+//!   shipped verbatim in `tests/data/polars/<set>/` and read at run time by the one polar
+//!   file reader ([`super::polar_file::parse_polar`]), so the rows, Reynolds and Mach numbers
+//!   are the files' own. Each section takes the polar at its own Reynolds number
+//!   (`section::polar::PolarSet`).
 
 /// A shipped polar.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -61,6 +74,206 @@ pub fn shipped_polars() -> [ShippedPolar; 4] {
         },
     ]
 }
+
+/// A shipped polar set: one airfoil's polar files at several Reynolds numbers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShippedPolarSet {
+    /// The name a case gives in `polar_name`.
+    pub name: &'static str,
+    /// One line: airfoil, Reynolds numbers, Ncrit, computed, and the source.
+    pub description: &'static str,
+    /// `(file name, file text)`, verbatim.
+    pub files: &'static [(&'static str, &'static str)],
+}
+
+impl ShippedPolarSet {
+    /// Every file read by the polar file reader, as the case's `polars_by_reynolds` (the
+    /// Reynolds and Mach numbers from each file's header), in file order.
+    pub fn polars(&self) -> Vec<super::ReynoldsPolar> {
+        self.files
+            .iter()
+            .map(|(name, text)| {
+                let p = super::polar_file::parse_polar(text)
+                    .unwrap_or_else(|e| panic!("shipped polar file {name} does not read: {e}"));
+                super::ReynoldsPolar {
+                    reynolds: p.reynolds.unwrap_or_else(|| panic!("shipped polar file {name} gives no Re")),
+                    mach: p.mach.unwrap_or(0.0),
+                    polar_alpha_deg_cl_cd: p.polar_alpha_deg_cl_cd,
+                }
+            })
+            .collect()
+    }
+}
+
+/// Every shipped polar set.
+pub fn shipped_polar_sets() -> [ShippedPolarSet; 3] {
+    [
+        ShippedPolarSet {
+            name: "naca4412-xflr5-ncrit6",
+            description: "NACA 4412, Re 3e4..5e5 (10 polars), M 0, Ncrit 6: computed (XFLR5 v6.61), -15..15 deg; \
+                          qprop.c (MIT)",
+            files: &NACA_4412_XFLR5_NCRIT_6_FILES,
+        },
+        ShippedPolarSet {
+            name: "clarky-xflr5-ncrit7",
+            description: "Clark Y, Re 3e4..5e5 (10 polars), M 0, Ncrit 7: computed (XFLR5 v6.61); qprop.c (MIT)",
+            files: &CLARK_Y_XFLR5_NCRIT_7_FILES,
+        },
+        ShippedPolarSet {
+            name: "e63-xflr5-ncrit6",
+            description: "Eppler E63, Re 3e4..3e6 (12 polars), M 0, Ncrit 6: computed (XFLR5 v6.61); qprop.c (MIT)",
+            files: &E63_XFLR5_NCRIT_6_FILES,
+        },
+    ]
+}
+
+/// The shipped polar set called `name`.
+pub fn shipped_polar_set(name: &str) -> Option<ShippedPolarSet> {
+    shipped_polar_sets().into_iter().find(|p| p.name == name)
+}
+
+/// Every name `polar_name` takes: the shipped polars, then the shipped sets.
+pub fn shipped_polar_names() -> Vec<&'static str> {
+    shipped_polars().iter().map(|p| p.name).chain(shipped_polar_sets().iter().map(|p| p.name)).collect()
+}
+
+/// The files of `tests/data/polars/naca4412_Ncrit=6/`, verbatim (module docs), by file name.
+pub const NACA_4412_XFLR5_NCRIT_6_FILES: [(&str, &str); 10] = [
+    (
+        "NACA 4412_T1_Re0.030_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.030_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.040_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.040_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.060_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.060_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.080_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.080_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.100_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.100_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.130_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.130_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.160_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.160_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.200_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.200_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.300_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.300_M0.00_N6.0.txt"),
+    ),
+    (
+        "NACA 4412_T1_Re0.500_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.500_M0.00_N6.0.txt"),
+    ),
+];
+/// The files of `tests/data/polars/clark_y_Ncrit=7/`, verbatim (module docs), by file name.
+pub const CLARK_Y_XFLR5_NCRIT_7_FILES: [(&str, &str); 10] = [
+    (
+        "CLARK Y AIRFOIL_T1_Re0.030_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.030_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.040_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.040_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.060_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.060_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.080_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.080_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.100_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.100_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.130_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.130_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.160_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.160_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.200_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.200_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.300_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.300_M0.00_N7.0.txt"),
+    ),
+    (
+        "CLARK Y AIRFOIL_T1_Re0.500_M0.00_N7.0.txt",
+        include_str!("../../tests/data/polars/clark_y_Ncrit=7/CLARK Y AIRFOIL_T1_Re0.500_M0.00_N7.0.txt"),
+    ),
+];
+/// The files of `tests/data/polars/eppler_e63_Ncrit=6/`, verbatim (module docs), by file name.
+pub const E63_XFLR5_NCRIT_6_FILES: [(&str, &str); 12] = [
+    (
+        "E63_T1_Re0.030_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.030_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.040_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.040_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.060_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.060_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.080_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.080_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.100_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.100_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.130_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.130_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.160_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.160_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.200_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.200_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.300_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.300_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re0.500_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re0.500_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re1.000_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re1.000_M0.00_N6.0.txt"),
+    ),
+    (
+        "E63_T1_Re3.000_M0.00_N6.0.txt",
+        include_str!("../../tests/data/polars/eppler_e63_Ncrit=6/E63_T1_Re3.000_M0.00_N6.0.txt"),
+    ),
+];
 
 /// The shipped polar called `name`.
 pub fn shipped_polar(name: &str) -> Option<ShippedPolar> {

@@ -78,6 +78,20 @@ pub const APC_10X7SF_MEASURED: [Measured; 3] = [
     Measured { result: "coefficients.efficiency", value: 0.642, source: "UIUC Propeller Database" },
 ];
 
+/// The APC 16x8 E at 5027 rpm, J = 0.406 (UIUC `apce_16x8_2155od_5027.txt`).
+pub const APC_16X8E_MEASURED: [Measured; 3] = [
+    Measured { result: "coefficients.ct_propeller", value: 0.047845, source: "UIUC Propeller Database" },
+    Measured { result: "coefficients.cp_propeller", value: 0.025409, source: "UIUC Propeller Database" },
+    Measured { result: "coefficients.efficiency", value: 0.7648, source: "UIUC Propeller Database" },
+];
+
+/// The APC 4.2x4 (Free Flight) at 10042 rpm, J = 0.409 (UIUC `apcff_4.2x4_0620rd_10042.txt`).
+pub const APC_42X4_MEASURED: [Measured; 3] = [
+    Measured { result: "coefficients.ct_propeller", value: 0.110272, source: "UIUC Propeller Database" },
+    Measured { result: "coefficients.cp_propeller", value: 0.098839, source: "UIUC Propeller Database" },
+    Measured { result: "coefficients.efficiency", value: 0.456059, source: "UIUC Propeller Database" },
+];
+
 /// 1 knot in m/s: one nautical mile (1852 m, exact by definition) per hour, 0.514444….
 pub const KNOT_M_S: f64 = 1852.0 / 3600.0;
 /// ISA sea-level density (kg/m³).
@@ -204,6 +218,7 @@ fn bo105(name: &str, motion: Motion) -> Case {
             axial_speed_m_s: 0.0,
             air_density_kg_m3: ISA_SEA_LEVEL_DENSITY,
             speed_of_sound_m_s: ISA_SEA_LEVEL_SPEED_OF_SOUND,
+            dynamic_viscosity_pa_s: None,
             collective_deg: Some(5.0),
             collective_075r_deg: None,
         },
@@ -237,6 +252,7 @@ fn proprotor(name: &str, motion: Motion) -> Case {
             axial_speed_m_s: 200.0 * KNOT_M_S,
             air_density_kg_m3: ISA_SEA_LEVEL_DENSITY,
             speed_of_sound_m_s: ISA_SEA_LEVEL_SPEED_OF_SOUND,
+            dynamic_viscosity_pa_s: None,
             collective_deg: Some(55.0),
             collective_075r_deg: None,
         },
@@ -362,6 +378,7 @@ fn untwisted_hover(
             axial_speed_m_s: 0.0,
             air_density_kg_m3: ISA_SEA_LEVEL_DENSITY,
             speed_of_sound_m_s: ISA_SEA_LEVEL_SPEED_OF_SOUND,
+            dynamic_viscosity_pa_s: None,
             collective_deg: Some(collective_deg),
             collective_075r_deg: None,
         },
@@ -434,6 +451,8 @@ pub const APC_10X7SF_J: f64 = 0.430;
 /// transition, file `webgui/airfoil_polars/naca4412_Ncrit=6/NACA 4412_T1_Re0.080_M0.00_N6.0.txt`
 /// of github.com/pavanandrea/qprop.c (MIT licence, commit 242decd), the polar set that
 /// repository uses for the same propeller. Every row as published, none left out between.
+/// The `apc-10x7sf` preset's drag table before its polars by Reynolds number; kept so that
+/// the catalog still names that table in the cases and links that carry it.
 pub const NACA_4412_RE_80K: [[f64; 3]; 33] = [
     [-6.000, -0.3740, 0.03780],
     [-5.500, -0.3070, 0.03236],
@@ -470,68 +489,57 @@ pub const NACA_4412_RE_80K: [[f64; 3]; 33] = [
     [10.000, 1.3244, 0.02980],
 ];
 
-/// The α range (deg) of the least-squares line `c_l = a₀ (α − α_L0)` through
-/// [`NACA_4412_RE_80K`]: the middle of the attached range, where the polar is straight
-/// (largest residual 0.034 in c_l), chosen from the polar alone.
-pub const NACA_4412_FIT_ALPHA_DEG: [f64; 2] = [-3.0, 7.0];
+/// APC's geometry file of the 10x7 SF, verbatim (`tests/data/apc-geometry/`; APC
+/// Propellers, *Propeller Geometry Data*, as redistributed in github.com/pavanandrea/qprop.c,
+/// `validation/apc_10x7sf/`, commit 242decd).
+pub const APC_10X7SF_PE0: &str = include_str!("../../tests/data/apc-geometry/10x7SF-PERF.PE0");
+/// APC's geometry file of the 16x8 E (the same source, `validation/apc_16x8e/`).
+pub const APC_16X8E_PE0: &str = include_str!("../../tests/data/apc-geometry/16x8E-PERF.PE0");
+/// APC's geometry file of the 4.2x4 (the same source, `validation/apc_4.2x4/`).
+pub const APC_42X4_PE0: &str = include_str!("../../tests/data/apc-geometry/42x4-PERF.PE0");
 
-/// The lift slope (1/rad) and zero-lift angle (deg) of the least-squares line through the
-/// rows of [`NACA_4412_RE_80K`] with α in [`NACA_4412_FIT_ALPHA_DEG`] (21 rows): a₀ =
-/// 6.3928 /rad, α_L0 = −3.728°.
-pub fn naca_4412_linear_fit() -> (f64, f64) {
-    let [lo, hi] = NACA_4412_FIT_ALPHA_DEG;
-    let pts: Vec<(f64, f64)> =
-        NACA_4412_RE_80K.iter().filter(|r| r[0] >= lo && r[0] <= hi).map(|r| (r[0].to_radians(), r[1])).collect();
-    let n = pts.len() as f64;
-    let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), p| (a + p.0, b + p.1));
-    let (sxx, sxy) = pts.iter().fold((0.0, 0.0), |(a, b), p| (a + p.0 * p.0, b + p.0 * p.1));
-    let slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    let intercept = (sy - slope * sx) / n;
-    (slope, -(intercept / slope).to_degrees())
-}
+/// The polar set the APC presets' sections take by Reynolds number: NACA 4412 (APC's
+/// geometry files: "APC12 airfoil is equivalent to NACA 4412"), XFLR5, Ncrit 6, the set
+/// qprop.c's validation runs these propellers with (`case::polars`).
+pub const APC_POLAR_SET: &str = "naca4412-xflr5-ncrit6";
+/// The 4.2x4's polar set: Clark Y (its geometry file: CLARK-Y from root to tip), XFLR5,
+/// Ncrit 7, as qprop.c's validation of it.
+pub const APC_42X4_POLAR_SET: &str = "clarky-xflr5-ncrit7";
 
-/// The APC 10x7 SF's section, the one place it is defined (a stall polar,
-/// will replace it): NACA 4412 at Re = 80 000, the line fitted to its XFOIL polar
-/// ([`naca_4412_linear_fit`]) for the lift and the same polar's drag looked up at the
-/// section's c_l (`drag_table_cl_cd` from [`NACA_4412_RE_80K`]). Linear: no stall.
-pub fn apc_10x7sf_airfoil() -> Airfoil {
-    let (lift_slope_per_rad, zero_lift_angle_deg) = naca_4412_linear_fit();
-    Airfoil::Linear {
-        lift_slope_per_rad,
-        camber: Camber::ZeroLiftAngleDeg(zero_lift_angle_deg),
-        drag: Drag::TableClCd(polar_drag(&NACA_4412_RE_80K)),
-    }
-}
-
-/// The APC 10x7 Slow Flyer (2 blades, D = 10 in) at [`APC_10X7SF_RPM`] and
-/// [`APC_10X7SF_J`], ISA sea level, as the UIUC database gives its blade: the geometry
-/// table, the cutout at its first row (0.15 R), no collective (β as tabulated). Solver:
-/// 20 sections, 5° azimuth step, 10 revolutions of wake, to convergence (0.1%, at most
-/// 30 revolutions).
-fn apc_10x7sf(name: &str) -> Case {
-    let radius_m = 0.5 * APC_10X7SF_DIAMETER_M;
-    let n = APC_10X7SF_RPM / 60.0;
+/// A propeller case: `geometry_table` rows `[r/R, c/R, β_deg]` (cutout at the first row, β
+/// as tabulated), its airfoil, at `rpm` and advance ratio `j` (V∞ = J n D), ISA sea level;
+/// USLL, LL and BEMT with 20 sections, a 5° azimuth step and [`APC_10X7SF_WAKE_REVOLUTIONS`]
+/// of wake, to convergence. The one builder of every propeller preset and of
+/// `ullt propeller FILE`.
+pub fn propeller_case(
+    name: &str,
+    (blades, radius_m, geometry_table): (u32, f64, Vec<[f64; 3]>),
+    airfoil: Airfoil,
+    rpm: f64,
+    j: f64,
+) -> Case {
     Case::Rotor(RotorCase {
         schema_version: SCHEMA_VERSION,
         name: name.to_string(),
         rotor: RotorSpec {
-            blades: 2,
+            blades,
             radius_m,
             root_cutout_m: None,
-            geometry_table: Some(APC_10X7SF_GEOMETRY.to_vec()),
+            geometry_table: Some(geometry_table),
             chord_m: None,
             chord_table_m: None,
             twist_deg_per_m: None,
             twist_zero_station_m: None,
             twist_table_deg: None,
             pitch_axis_chord_fraction: 0.25,
-            airfoil: apc_10x7sf_airfoil(),
+            airfoil,
         },
         operation: Operation {
-            rpm: APC_10X7SF_RPM,
-            axial_speed_m_s: APC_10X7SF_J * n * APC_10X7SF_DIAMETER_M,
+            rpm,
+            axial_speed_m_s: j * rpm / 60.0 * 2.0 * radius_m,
             air_density_kg_m3: ISA_SEA_LEVEL_DENSITY,
             speed_of_sound_m_s: ISA_SEA_LEVEL_SPEED_OF_SOUND,
+            dynamic_viscosity_pa_s: None,
             collective_deg: None,
             collective_075r_deg: None,
         },
@@ -543,6 +551,19 @@ fn apc_10x7sf(name: &str) -> Case {
             ..rotor_solver(APC_10X7SF_WAKE_REVOLUTIONS)
         },
     })
+}
+
+/// A shipped polar set as the airfoil: the linear unsteady theory's slope thin-airfoil 2π
+/// (in steady flow the polar's secant ratio makes each section's lift its polar's, whatever
+/// this slope; it sets only the unsteady response's scale).
+pub fn polar_set_airfoil(name: &str) -> Airfoil {
+    Airfoil::Polar { lift_slope_per_rad: 2.0 * std::f64::consts::PI, polar: PolarSource::Shipped(name.to_string()) }
+}
+
+/// The blade of one of the shipped APC geometry files: blades, radius (m), table.
+pub fn apc_blade(pe0: &str) -> (u32, f64, Vec<[f64; 3]>) {
+    let g = super::apc_file::parse_apc_geometry(pe0).expect("the shipped APC geometry files read");
+    (g.blades, g.radius_m(), g.case_table().0)
 }
 
 /// Wake revolutions kept for the APC 10x7 SF preset.
@@ -658,9 +679,39 @@ pub fn presets() -> Vec<Preset> {
         },
         Preset {
             name: "apc-10x7sf",
-            description: "APC 10x7 Slow Flyer propeller, UIUC Propeller Database geometry (r/R, c/R, beta), 2 blades, D = 10 in, 5003 rpm, J = 0.430; measured C_T = 0.0968, C_P = 0.0648, eta = 0.642 (UIUC); NACA 4412 fitted to an XFOIL polar at Re 80k, linear (no stall)",
-            case: apc_10x7sf("apc-10x7sf"),
+            description: "APC 10x7 Slow Flyer propeller, APC's geometry file (10x7SF-PERF.PE0: beta 16.5 deg at 0.75 R), 2 blades, D = 10 in, 5003 rpm, J = 0.430; measured C_T = 0.0968, C_P = 0.0648, eta = 0.642 (UIUC); NACA 4412 polars by Reynolds number (XFLR5, Ncrit 6)",
+            case: propeller_case(
+                "apc-10x7sf",
+                apc_blade(APC_10X7SF_PE0),
+                polar_set_airfoil(APC_POLAR_SET),
+                APC_10X7SF_RPM,
+                APC_10X7SF_J,
+            ),
             measured: &APC_10X7SF_MEASURED,
+        },
+        Preset {
+            name: "apc-10x7sf-uiuc",
+            description: "APC 10x7 Slow Flyer as apc-10x7sf, its blade the UIUC Propeller Database's measured geometry (r/R, c/R, beta: 14.38 deg at 0.75 R) instead of APC's file; the same polars and point (measured C_T = 0.0968, C_P = 0.0648, eta = 0.642)",
+            case: propeller_case(
+                "apc-10x7sf-uiuc",
+                (2, 0.5 * APC_10X7SF_DIAMETER_M, APC_10X7SF_GEOMETRY.to_vec()),
+                polar_set_airfoil(APC_POLAR_SET),
+                APC_10X7SF_RPM,
+                APC_10X7SF_J,
+            ),
+            measured: &APC_10X7SF_MEASURED,
+        },
+        Preset {
+            name: "apc-16x8e",
+            description: "APC 16x8 E (electric) propeller, APC's geometry file (16x8E-PERF.PE0), 2 blades, D = 16 in, 5027 rpm, J = 0.406; measured C_T = 0.047845, C_P = 0.025409, eta = 0.7648 (UIUC); NACA 4412 polars by Reynolds number (XFLR5, Ncrit 6)",
+            case: propeller_case("apc-16x8e", apc_blade(APC_16X8E_PE0), polar_set_airfoil(APC_POLAR_SET), 5027.0, 0.406162),
+            measured: &APC_16X8E_MEASURED,
+        },
+        Preset {
+            name: "apc-4.2x4",
+            description: "APC 4.2x4 (Free Flight) propeller, APC's geometry file (42x4-PERF.PE0), 2 blades, D = 4.2 in, 10042 rpm, J = 0.409; measured C_T = 0.110272, C_P = 0.098839, eta = 0.456059 (UIUC); Clark Y polars by Reynolds number (XFLR5, Ncrit 7)",
+            case: propeller_case("apc-4.2x4", apc_blade(APC_42X4_PE0), polar_set_airfoil(APC_42X4_POLAR_SET), 10042.0, 0.408774),
+            measured: &APC_42X4_MEASURED,
         },
         Preset {
             name: "knight-hefner-4b",

@@ -131,6 +131,11 @@ fn is_one_revolution(n: &u32) -> bool {
 pub struct SpanMeans {
     /// Section centres as r/R.
     pub r_over_radius: Vec<f64>,
+    /// Each section's Reynolds number `ρVc/μ` (`V` the undisturbed relative speed
+    /// `√((Ωr)² + V∞²)`, `c` the chord, `μ` `operation.dynamic_viscosity_pa_s`): the number
+    /// its polar was taken at with polars by Reynolds number.
+    #[serde(default)]
+    pub reynolds_number: Vec<f64>,
     /// Bound circulation (m²/s).
     pub circulation_m2_s: Vec<f64>,
     /// Sectional lift (N/m).

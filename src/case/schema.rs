@@ -12,10 +12,14 @@
 use serde::{Deserialize, Serialize};
 
 mod airfoil;
-pub use airfoil::{Airfoil, AirfoilConflicts, AirfoilFile, Camber, Drag, PolarSource};
+pub use airfoil::{Airfoil, AirfoilConflicts, AirfoilFile, Camber, Drag, PolarSource, ReynoldsPolar};
 
 /// The schema version this engine reads and writes.
 pub const SCHEMA_VERSION: u32 = 1;
+
+/// ISA sea-level dynamic viscosity of air (Pa s): Sutherland's law at 288.15 K (ICAO Doc 7488,
+/// μ = 1.7894 × 10⁻⁵ Pa s), the default of `operation.dynamic_viscosity_pa_s`.
+pub const ISA_SEA_LEVEL_VISCOSITY_PA_S: f64 = 1.7894e-5;
 
 /// The relative change of the mean thrust per revolution below which a rotor result calls
 /// itself converged when the case set no `convergence_tolerance` (the presets' value).
@@ -248,8 +252,13 @@ pub struct Operation {
     pub axial_speed_m_s: f64,
     /// Air density (kg/m³).
     pub air_density_kg_m3: f64,
-    /// Speed of sound (m/s), for the Prandtl-Glauert factor.
+    /// Speed of sound (m/s), for the Prandtl-Glauert factor and the sections' Mach numbers.
     pub speed_of_sound_m_s: f64,
+    /// Dynamic viscosity of the air (Pa s), for the sections' Reynolds numbers `ρVc/μ`
+    /// (read by polars by Reynolds number, shown in the spanwise results). Absent: ISA sea
+    /// level, [`ISA_SEA_LEVEL_VISCOSITY_PA_S`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dynamic_viscosity_pa_s: Option<f64>,
     /// Collective pitch at the zero-twist station (deg); give this or
     /// `collective_075r_deg`. With `rotor.geometry_table` (absolute β) both are optional
     /// and this one is an offset added to every β (absent: 0, the pitch as tabulated).

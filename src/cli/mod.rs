@@ -16,6 +16,7 @@ pub mod estimate;
 pub mod fits;
 pub mod polar;
 pub mod presets;
+pub mod propeller;
 pub mod run;
 pub mod section;
 pub mod sweep;
@@ -66,8 +67,10 @@ pub enum Command {
     Bench(bench::BenchArgs),
     Sweep(SweepArgs),
     Polar(polar::PolarArgs),
-    /// List the shipped airfoil polars, one line each: name (for a case's
-    /// `rotor.airfoil.polar_name`), airfoil, Reynolds number, measured or computed, source.
+    Propeller(propeller::PropellerArgs),
+    /// List the shipped airfoil polars and polar sets (polars by Reynolds number), one line
+    /// each: name (for a case's `rotor.airfoil.polar_name`), airfoil, Reynolds number,
+    /// measured or computed, source.
     Polars,
     /// Run again the search that made the engine's rational fits of Theodorsen's C(k) and
     /// the unsteady Kutta-Joukowski H(k) (poles by Nelder-Mead, residues by least squares
@@ -124,8 +127,18 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
                 | ErrorKind::DisplayVersion
                 | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => Ok(e.render().to_string()),
                 _ => {
-                    let known =
-                        ["run", "estimate", "section", "presets", "preset", "bench", "sweep", "polar", "polars"];
+                    let known = [
+                        "run",
+                        "estimate",
+                        "section",
+                        "presets",
+                        "preset",
+                        "bench",
+                        "sweep",
+                        "polar",
+                        "polars",
+                        "propeller",
+                    ];
                     let command = args.iter().find(|a| known.contains(&a.as_str())).map(String::as_str);
                     Err(CliError::usage(one_line(&e, command)))
                 }
@@ -141,6 +154,7 @@ pub fn run(args: &[String]) -> Result<String, CliError> {
         Command::Bench(a) => bench::run(a),
         Command::Sweep(a) => sweep::run(&a.args),
         Command::Polar(a) => polar::run(a),
+        Command::Propeller(a) => propeller::run(a),
         Command::Polars => Ok(polar::list()),
         Command::Fits => fits::run(),
     }

@@ -3,7 +3,7 @@
 
 use super::CliError;
 use crate::case::polar_file::{linear_fit, parse_polar, MAX_POLAR_FILE_BYTES};
-use crate::case::polars::{shipped_polar, shipped_polars};
+use crate::case::polars::{shipped_polar, shipped_polar_sets, shipped_polars};
 use crate::case::validate::shown_input;
 
 /// Read an airfoil polar file (CSV `alpha_deg,cl,cd[,cm]`, or XFOIL's / XFLR5's polar text)
@@ -24,13 +24,18 @@ pub struct PolarArgs {
     pub file: String,
 }
 
-/// One line per shipped polar: the name, padded, then its description.
+/// One line per shipped polar, then per shipped polar set: the name, padded, then its
+/// description.
 pub fn list() -> String {
-    let all = shipped_polars();
-    let width = all.iter().map(|p| p.name.len()).max().unwrap_or(0);
+    let all: Vec<(&str, &str)> = shipped_polars()
+        .iter()
+        .map(|p| (p.name, p.description))
+        .chain(shipped_polar_sets().iter().map(|p| (p.name, p.description)))
+        .collect();
+    let width = all.iter().map(|p| p.0.len()).max().unwrap_or(0);
     let mut out = String::new();
-    for p in &all {
-        out.push_str(&format!("{:<width$}  {}\n", p.name, p.description));
+    for (name, description) in &all {
+        out.push_str(&format!("{name:<width$}  {description}\n"));
     }
     out
 }

@@ -2,7 +2,7 @@
 //! become the engine's SI units and radians, and where the case's enums map onto the
 //! engine's. Every conversion is written once, here.
 
-use crate::case::polars::shipped_polar;
+use crate::case::polars::{shipped_polar, shipped_polar_set};
 use crate::case::{
     CoreModel as CaseCore, Model, Planform as CasePlanform, ProbeSpacingSpec, RotorCase, RotorSpec, SolverSettings,
     WakeKind, WingCase, COLLECTIVE_STATION_R, DEFAULT_CHORDWISE_PANELS, DEFAULT_FAR_WAKE_COARSENING,
@@ -13,7 +13,7 @@ use crate::motion::{Harmonic, Profile};
 use crate::rotor::{Rotor, RotorInput};
 use crate::section::chord::{ChordProbes, ProbeSpacing};
 use crate::section::mean_line::MeanLine;
-use crate::section::polar::Polar;
+use crate::section::polar::{Polar, PolarAt, PolarSet};
 use crate::solver::{Influence, LiftingSystem, Numerics, SectionModel};
 use crate::wake::biot_savart::CoreModel;
 use crate::wake::lattice::{Cores, Merging, CORE_GROWTH_ALPHA};
@@ -228,6 +228,7 @@ pub fn rotor(case: &RotorCase) -> Result<Rotor, String> {
         axial_speed: op.axial_speed_m_s,
         rho: op.air_density_kg_m3,
         speed_of_sound: op.speed_of_sound_m_s,
+        dynamic_viscosity: op.dynamic_viscosity_pa_s.unwrap_or(crate::case::ISA_SEA_LEVEL_VISCOSITY_PA_S),
         compressibility: case.solver.compressibility,
         pitch_harmonics: case
             .motion
@@ -237,7 +238,7 @@ pub fn rotor(case: &RotorCase) -> Result<Rotor, String> {
             .collect(),
         flap_harmonics: case.motion.flap.iter().map(|f| harmonic(f.tip_amplitude_m, f.per_rev, f.phase_deg)).collect(),
         sections: case.solver.sections as usize,
-    }))
+    })?)
 }
 
 /// The case's airfoil in the engine's units (angles in rad): a camber (the zero-lift angle
@@ -248,14 +249,31 @@ pub fn airfoil(a: &crate::case::Airfoil) -> Result<crate::section::airfoil::Airf
     use crate::section::airfoil::{self as section, Airfoil};
     let (lift_slope, camber, drag) = match a {
         crate::case::Airfoil::Polar { lift_slope_per_rad, polar } => {
-            let rows_deg = match polar {
-                PolarSource::Table(rows) => rows.clone(),
-                PolarSource::Shipped(name) => {
-                    shipped_polar(name).ok_or_else(|| format!("no shipped polar {name:?}"))?.rows.to_vec()
-                }
+            let radians = |rows_deg: &[[f64; 3]]| -> Vec<[f64; 3]> {
+                rows_deg.iter().map(|r| [r[0] * DEG, r[1], r[2]]).collect()
             };
-            let rows: Vec<[f64; 3]> = rows_deg.iter().map(|r| [r[0] * DEG, r[1], r[2]]).collect();
-            return Airfoil::with_polar(*lift_slope_per_rad, Polar::new(&rows)?);
+            let set = match polar {
+                PolarSource::Table(rows) => {
+                    return Airfoil::with_polar(*lift_slope_per_rad, Polar::new(&radians(rows))?)
+                }
+                PolarSource::Shipped(name) => match (shipped_polar(name), shipped_polar_set(name)) {
+                    (Some(p), _) => return Airfoil::with_polar(*lift_slope_per_rad, Polar::new(&radians(p.rows))?),
+                    (None, Some(set)) => set.polars(),
+                    (None, None) => return Err(format!("no shipped polar {name:?}")),
+                },
+                PolarSource::ByReynolds(set) => set.clone(),
+            };
+            let entries = set
+                .iter()
+                .map(|p| {
+                    Ok(PolarAt {
+                        reynolds: p.reynolds,
+                        mach: p.mach,
+                        polar: Polar::new(&radians(&p.polar_alpha_deg_cl_cd))?,
+                    })
+                })
+                .collect::<Result<Vec<_>, String>>()?;
+            return Airfoil::with_polar_set(*lift_slope_per_rad, PolarSet::new(entries)?);
         }
         crate::case::Airfoil::Linear { lift_slope_per_rad, camber, drag } => (*lift_slope_per_rad, camber, drag),
     };

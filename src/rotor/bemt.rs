@@ -312,7 +312,7 @@ pub fn annulus(rotor: &Rotor, j: usize, t: f64) -> Annulus<'_> {
         omega: rotor.omega,
         axial_speed: rotor.axial_speed + z_d * r / rotor.radius,
         lift_factor: rotor.sections().lift_factor[j],
-        airfoil: &rotor.airfoil,
+        airfoil: &rotor.section_airfoils[j],
     }
 }
 

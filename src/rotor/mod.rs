@@ -56,7 +56,8 @@ pub struct RotorInput {
     /// Pitch axis as a fraction of the chord from the leading edge.
     pub pitch_axis_chord_fraction: f64,
     /// The section airfoil, the same all along the blade: lift slope, zero-lift angle,
-    /// mean line, drag, or a polar ([`Airfoil`]).
+    /// mean line, drag, a polar, or polars by Reynolds and Mach number from which each
+    /// section takes its own ([`Airfoil`], [`Airfoil::at_section`]).
     pub airfoil: Airfoil,
     /// Rotor speed (rad/s).
     pub omega: f64,
@@ -66,6 +67,8 @@ pub struct RotorInput {
     pub rho: f64,
     /// Speed of sound (m/s).
     pub speed_of_sound: f64,
+    /// Dynamic viscosity of the air (Pa s), for the sections' Reynolds numbers.
+    pub dynamic_viscosity: f64,
     /// Prandtl-Glauert factor on the circulatory lift.
     pub compressibility: bool,
     /// Collective pitch harmonics (rad).
@@ -106,18 +109,30 @@ pub struct Rotor {
     pub flap_harmonics: Vec<Harmonic>,
     /// Pitch axis `a` in semichords aft of mid-chord.
     pub pitch_axis: f64,
-    /// The section airfoil.
+    /// The blade's airfoil, as given.
     pub airfoil: Airfoil,
-    /// The airfoil polar's static nonlinearity for the solver, when the airfoil has a polar.
-    static_lift: Option<StaticLift>,
+    /// Each section's airfoil: the blade's, or with a polar set the polar at the section's
+    /// Reynolds and Mach numbers ([`Airfoil::at_section`]).
+    pub section_airfoils: Vec<Airfoil>,
+    /// Each section's Reynolds number `ρ V c / μ`, `V` the undisturbed relative speed
+    /// `√((Ω r)² + V∞²)` that the linear theory and the loads use (the induced velocity
+    /// changes the section's angle, not its speed, in the lifting lines).
+    pub reynolds: Vec<f64>,
+    /// Each section's Mach number `V / a`.
+    pub mach: Vec<f64>,
+    /// The airfoil polars' static nonlinearity for the solver, one per section, when the
+    /// airfoil has polars.
+    static_lift: Option<Vec<StaticLift>>,
     consts: SectionConstants,
     images: Vec<DMat3>,
 }
 
 impl Rotor {
     /// Builds the rotor: half-cosine spacing of the span nodes (crowding toward the tip,
-    /// where the load falls to zero), section constants, blade images.
-    pub fn new(input: RotorInput) -> Self {
+    /// where the load falls to zero), section constants, each section's airfoil at its
+    /// Reynolds and Mach numbers, blade images. `Err` when a section's interpolated polar
+    /// has no zero-lift angle.
+    pub fn new(input: RotorInput) -> Result<Self, String> {
         let n = input.sections;
         let radius = input.radius;
         let cutout = input.root_cutout;
@@ -137,11 +152,24 @@ impl Rotor {
                     * crate::section::prandtl_glauert(v / input.speed_of_sound, input.compressibility)
             })
             .collect();
-        let static_lift = input.airfoil.polar().map(|polar| StaticLift {
-            polar: polar.clone(),
-            zero_lift_angle: input.airfoil.zero_lift_angle(),
-            lift_slope: input.airfoil.lift_slope(),
-        });
+        let reynolds: Vec<f64> =
+            speed.iter().zip(&chord).map(|(v, c)| input.rho * v * c / input.dynamic_viscosity).collect();
+        let mach: Vec<f64> = speed.iter().map(|v| v / input.speed_of_sound).collect();
+        let section_airfoils = reynolds
+            .iter()
+            .zip(&mach)
+            .map(|(&re, &m)| input.airfoil.at_section(re, m))
+            .collect::<Result<Vec<_>, _>>()?;
+        let static_lift = section_airfoils
+            .iter()
+            .map(|a| {
+                a.polar().map(|polar| StaticLift {
+                    polar: polar.clone(),
+                    zero_lift_angle: a.zero_lift_angle(),
+                    lift_slope: a.lift_slope(),
+                })
+            })
+            .collect::<Option<Vec<_>>>();
         let pitch_axis = 2.0 * input.pitch_axis_chord_fraction - 1.0;
         let consts = SectionConstants {
             semichord: chord.iter().map(|c| 0.5 * c).collect(),
@@ -152,7 +180,7 @@ impl Rotor {
         };
         let blades = input.blades;
         let images = (0..blades).map(|b| DMat3::from_rotation_z(2.0 * PI * b as f64 / blades as f64)).collect();
-        Self {
+        Ok(Self {
             blades,
             radius,
             omega,
@@ -167,10 +195,13 @@ impl Rotor {
             flap_harmonics: input.flap_harmonics,
             pitch_axis,
             airfoil: input.airfoil,
+            section_airfoils,
+            reynolds,
+            mach,
             static_lift,
             consts,
             images,
-        }
+        })
     }
 
     /// Disk area (m²).
@@ -194,7 +225,10 @@ impl Rotor {
         (0..self.r.len())
             .map(|j| {
                 let phi0 = libm::atan2(self.axial_speed, self.omega * self.r[j]);
-                self.pitch[j] - phi0 - self.airfoil.zero_lift_angle() - v * libm::cos(phi0) / self.consts.speed[j]
+                self.pitch[j]
+                    - phi0
+                    - self.section_airfoils[j].zero_lift_angle()
+                    - v * libm::cos(phi0) / self.consts.speed[j]
             })
             .collect()
     }
@@ -227,7 +261,7 @@ impl Rotor {
     pub fn lift_coefficient(&self, j: usize, q: f64) -> f64 {
         match &self.static_lift {
             None => self.consts.lift_factor[j] * q,
-            Some(sl) => self.consts.lift_factor[j] * q * sl.ratio(q).0,
+            Some(sl) => self.consts.lift_factor[j] * q * sl[j].ratio(q).0,
         }
     }
 
@@ -291,20 +325,20 @@ impl LiftingSystem for Rotor {
             let alpha = self.pitch[j] + th - phi0;
             let proj = libm::cos(phi0) * rj / self.radius;
             let (h_d, h_dd) = (z_d * proj, z_dd * proj);
-            pose.q_kin.push(alpha - h_d / v + (0.5 - a) * b * th_d / v - self.airfoil.zero_lift_angle());
+            pose.q_kin.push(alpha - h_d / v + (0.5 - a) * b * th_d / v - self.section_airfoils[j].zero_lift_angle());
             pose.di_kin_dt.push(0.5 * PI * (th_d - h_dd / v - a * b * th_dd / v));
             pose.dq_kin_dxi.push(b * th_d / v);
         }
     }
 
-    /// The airfoil's drag ([`Airfoil::drag_coefficient`]: the polar's, the polynomial's or
-    /// the `c_l`–`c_d` table's).
-    fn drag_coefficient(&self, alpha: f64) -> f64 {
-        self.airfoil.drag_coefficient(alpha)
+    /// The section airfoil's drag ([`Airfoil::drag_coefficient`]: the polar's, the
+    /// polynomial's or the `c_l`–`c_d` table's).
+    fn drag_coefficient(&self, j: usize, alpha: f64) -> f64 {
+        self.section_airfoils[j].drag_coefficient(alpha)
     }
 
-    fn camber_q(&self) -> f64 {
-        -self.airfoil.zero_lift_angle()
+    fn camber_q(&self, j: usize) -> f64 {
+        -self.section_airfoils[j].zero_lift_angle()
     }
 
     /// `−dz_c/dx` of the mean line at `ξ`, when the airfoil has one.
@@ -312,8 +346,8 @@ impl LiftingSystem for Rotor {
         self.airfoil.mean_line().map(|m| -m.slope(xi))
     }
 
-    fn static_lift(&self) -> Option<&StaticLift> {
-        self.static_lift.as_ref()
+    fn static_lift(&self) -> Option<&[StaticLift]> {
+        self.static_lift.as_deref()
     }
 
     fn axial_force(&self, loads: &StepLoads) -> f64 {

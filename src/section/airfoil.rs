@@ -30,12 +30,17 @@
 //!   built from [`Airfoil::polar`], [`Airfoil::zero_lift_angle`] and
 //!   [`Airfoil::lift_slope`]); `a₀` stays the linear unsteady theory's slope.
 //!
+//! * A polar set ([`Airfoil::with_polar_set`], polars by Reynolds and Mach number,
+//!   [`PolarSet`]) is the blade's airfoil only: each section takes the polar at its own
+//!   Reynolds and Mach numbers ([`Airfoil::at_section`]), and everything above reads that
+//!   section's airfoil (its own zero-lift angle, static lift and drag).
+//!
 //! A polar replaces the camber and the drag: an airfoil has either a camber and a drag
 //! source with linear lift ([`Airfoil::linear`]) or a polar ([`Airfoil::with_polar`]),
 //! never both, so no combination has to be refused later.
 
 use super::mean_line::MeanLine;
-use super::polar::Polar;
+use super::polar::{Polar, PolarSet};
 
 /// Where the linear lift is measured from, without a polar.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,6 +72,7 @@ pub struct Airfoil {
 enum Kind {
     Linear { camber: Camber, drag: Drag },
     Polar(Polar),
+    PolarSet(PolarSet),
 }
 
 impl Airfoil {
@@ -86,6 +92,43 @@ impl Airfoil {
     pub fn with_polar(lift_slope: f64, polar: Polar) -> Result<Self, String> {
         let zero_lift_angle = polar.zero_lift_angle().ok_or("the airfoil polar's c_l never rises through 0")?;
         Ok(Self { lift_slope, zero_lift_angle, kind: Kind::Polar(polar) })
+    }
+
+    /// Polars by Reynolds (and Mach) number: each section's airfoil is the polar at its own
+    /// numbers ([`Airfoil::at_section`]). `Err` when a polar's `c_l` never rises through 0.
+    /// The blade-level zero-lift angle (read only before the sections are built) is the
+    /// first polar's.
+    pub fn with_polar_set(lift_slope: f64, set: PolarSet) -> Result<Self, String> {
+        let mut first = None;
+        for e in set.entries() {
+            let a0 = e.polar.zero_lift_angle().ok_or_else(|| {
+                format!("the airfoil polar at Re = {} and M = {}: its c_l never rises through 0", e.reynolds, e.mach)
+            })?;
+            first.get_or_insert(a0);
+        }
+        let zero_lift_angle = first.ok_or("a polar set needs at least one polar")?;
+        Ok(Self { lift_slope, zero_lift_angle, kind: Kind::PolarSet(set) })
+    }
+
+    /// The airfoil of a section at Reynolds number `reynolds` and Mach number `mach`: with a
+    /// polar set, the polar at those numbers ([`PolarSet::at`]) as a plain polar airfoil;
+    /// any other airfoil as it is. `Err` when the interpolated polar's `c_l` never rises
+    /// through 0.
+    pub fn at_section(&self, reynolds: f64, mach: f64) -> Result<Airfoil, String> {
+        match &self.kind {
+            Kind::PolarSet(set) => Airfoil::with_polar(self.lift_slope, set.at(reynolds, mach)).map_err(|e| {
+                format!("{e} at the section's Re = {reynolds:.0}, M = {mach:.3} (interpolated in the polar set)")
+            }),
+            _ => Ok(self.clone()),
+        }
+    }
+
+    /// The polar set, when the airfoil has one.
+    pub fn polar_set(&self) -> Option<&PolarSet> {
+        match &self.kind {
+            Kind::PolarSet(set) => Some(set),
+            _ => None,
+        }
     }
 
     /// The linear theory's lift slope `a₀` (1/rad), without the Prandtl-Glauert factor.
@@ -110,15 +153,17 @@ impl Airfoil {
     pub fn polar(&self) -> Option<&Polar> {
         match &self.kind {
             Kind::Polar(polar) => Some(polar),
-            Kind::Linear { .. } => None,
+            Kind::Linear { .. } | Kind::PolarSet(_) => None,
         }
     }
 
     /// The profile drag coefficient at the angle of attack `alpha` (rad, to the chord):
-    /// the polar's `c_d(α)`, the polynomial in `α`, or the table at `c_l = a₀ (α − α_L0)`.
+    /// the polar's `c_d(α)`, the polynomial in `α`, or the table at `c_l = a₀ (α − α_L0)`;
+    /// a polar set's first polar (a section reads its own, [`Airfoil::at_section`]).
     pub fn drag_coefficient(&self, alpha: f64) -> f64 {
         match &self.kind {
             Kind::Polar(polar) => polar.cd(alpha),
+            Kind::PolarSet(set) => set.entries()[0].polar.cd(alpha),
             Kind::Linear { drag: Drag::Table(rows), .. } => {
                 table_drag(rows, self.lift_slope * (alpha - self.zero_lift_angle))
             }

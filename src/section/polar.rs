@@ -11,6 +11,18 @@
 //!
 //! The coefficients are incompressible (the case's Prandtl-Glauert factor multiplies `c_l`,
 //! as it multiplies the linear lift).
+//!
+//! ## Polars by Reynolds and Mach number ([`PolarSet`])
+//!
+//! A set holds several polars of one airfoil, each at its Reynolds number `Re` (and Mach
+//! number `M`, 0 where the source gives none). A section takes the polar at its own `Re` and
+//! `M` ([`PolarSet::at`]): **linear in `Re`** between the two polars that bracket it at the
+//! same `M` (as qprop.c's `interpolate_airfoil_polars` does), then linear in `M` between the
+//! two bracketing Mach numbers; beyond the set's first or last `Re` (or `M`) that end polar
+//! is used as it is (held, like the rows of one polar). The blend of two tables is exact: at
+//! every `α` of either table `c_l = (1 − w) c_l,1(α) + w c_l,2(α)` (and `c_d` alike), each
+//! table read with its own end rows held ([`Polar::blend`]); both are linear between those
+//! angles, so the blend is the same function of `α` everywhere.
 
 /// A polar table `c_l(α)`, `c_d(α)`, `α` strictly increasing (rad).
 #[derive(Clone, Debug, PartialEq)]
@@ -122,6 +134,106 @@ impl Polar {
         }
         best
     }
+
+    /// The polar `(1 − w) a + w b` at every angle (rad) of either table (module docs: exact
+    /// at every `α`, each table's end rows held beyond it); `w` in [0, 1], `a` itself at
+    /// `w = 0` and `b` at `w = 1`, bit for bit.
+    pub fn blend(a: &Polar, b: &Polar, w: f64) -> Polar {
+        if w <= 0.0 {
+            return a.clone();
+        }
+        if w >= 1.0 {
+            return b.clone();
+        }
+        let mut alpha: Vec<f64> = a.alpha.iter().chain(&b.alpha).copied().collect();
+        alpha.sort_by(f64::total_cmp);
+        alpha.dedup();
+        let mix = |x: f64, y: f64| (1.0 - w) * x + w * y;
+        Polar {
+            cl: alpha.iter().map(|&x| mix(a.cl(x), b.cl(x))).collect(),
+            cd: alpha.iter().map(|&x| mix(a.cd(x), b.cd(x))).collect(),
+            alpha,
+        }
+    }
+}
+
+/// One polar of a [`PolarSet`] and the Reynolds and Mach numbers it was computed or
+/// measured at.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolarAt {
+    /// Reynolds number `ρVc/μ`.
+    pub reynolds: f64,
+    /// Mach number (0 for an incompressible polar).
+    pub mach: f64,
+    /// The polar.
+    pub polar: Polar,
+}
+
+/// Polars of one airfoil at several Reynolds (and Mach) numbers (module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolarSet {
+    /// Sorted by Mach number, then Reynolds number; no two alike.
+    entries: Vec<PolarAt>,
+}
+
+impl PolarSet {
+    /// A set from its polars, in any order; `Err` when it is empty, a Reynolds number is not
+    /// finite and positive, a Mach number not in [0, 1), or two polars share both numbers.
+    pub fn new(mut entries: Vec<PolarAt>) -> Result<Self, String> {
+        if entries.is_empty() {
+            return Err("a polar set needs at least one polar".into());
+        }
+        for (i, e) in entries.iter().enumerate() {
+            if !(e.reynolds.is_finite() && e.reynolds > 0.0) {
+                return Err(format!("polar {i}: the Reynolds number must be finite and positive"));
+            }
+            if !(e.mach.is_finite() && (0.0..1.0).contains(&e.mach)) {
+                return Err(format!("polar {i}: the Mach number must be in [0, 1)"));
+            }
+        }
+        entries.sort_by(|a, b| a.mach.total_cmp(&b.mach).then(a.reynolds.total_cmp(&b.reynolds)));
+        if let Some(w) = entries.windows(2).find(|w| w[0].mach == w[1].mach && w[0].reynolds == w[1].reynolds) {
+            return Err(format!("two polars at Re = {} and M = {}", w[0].reynolds, w[0].mach));
+        }
+        Ok(Self { entries })
+    }
+
+    /// The polars, sorted by Mach number, then Reynolds number.
+    pub fn entries(&self) -> &[PolarAt] {
+        &self.entries
+    }
+
+    /// The polar at Reynolds number `reynolds` and Mach number `mach` (module docs: linear
+    /// in `Re`, then in `M`, the end polars held beyond the set).
+    pub fn at(&self, reynolds: f64, mach: f64) -> Polar {
+        let mut machs: Vec<f64> = self.entries.iter().map(|e| e.mach).collect();
+        machs.dedup();
+        let (lo, hi, w) = bracket(&machs, mach);
+        let at_mach = |m: f64| {
+            let group: Vec<&PolarAt> = self.entries.iter().filter(|e| e.mach == m).collect();
+            let res: Vec<f64> = group.iter().map(|e| e.reynolds).collect();
+            let (i, k, w) = bracket(&res, reynolds);
+            Polar::blend(&group[i].polar, &group[k].polar, w)
+        };
+        if lo == hi {
+            return at_mach(machs[lo]);
+        }
+        Polar::blend(&at_mach(machs[lo]), &at_mach(machs[hi]), w)
+    }
+}
+
+/// The bracket `(i, i + 1, w)` of `x` in the increasing `xs`, `x = (1 − w) xs[i] + w xs[i+1]`;
+/// `(0, 0, 0)` at or below the first, `(n−1, n−1, 0)` at or above the last.
+fn bracket(xs: &[f64], x: f64) -> (usize, usize, f64) {
+    let n = xs.len();
+    if n == 1 || x <= xs[0] {
+        return (0, 0, 0.0);
+    }
+    if x >= xs[n - 1] {
+        return (n - 1, n - 1, 0.0);
+    }
+    let k = xs.partition_point(|&v| v <= x).clamp(1, n - 1);
+    (k - 1, k, (x - xs[k - 1]) / (xs[k] - xs[k - 1]))
 }
 
 #[cfg(test)]
@@ -151,5 +263,35 @@ mod tests {
         assert!(Polar::new(&[[0.0, 0.0, 0.0]]).is_err());
         assert!(Polar::new(&[[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]]).is_err());
         assert!(Polar::new(&[[0.0, 0.0, 0.0], [1.0, f64::NAN, 0.0]]).is_err());
+    }
+
+    #[test]
+    fn a_set_interpolates_linearly_in_reynolds_number_then_mach() {
+        // Two polars at Re 1e5 and 3e5 on different α grids; at Re 1.5e5, w = 0.25.
+        let p1 = Polar::new(&[[-0.1, -0.4, 0.02], [0.1, 0.8, 0.03]]).unwrap();
+        let p2 = Polar::new(&[[-0.1, -0.6, 0.01], [0.0, 0.2, 0.01], [0.2, 1.4, 0.02]]).unwrap();
+        let at = |reynolds, mach, polar: &Polar| PolarAt { reynolds, mach, polar: polar.clone() };
+        let set = PolarSet::new(vec![at(3e5, 0.0, &p2), at(1e5, 0.0, &p1)]).unwrap();
+        let p = set.at(1.5e5, 0.0);
+        // By hand: α = 0 is a row of p2 only; p1 there is −0.4 + 1.2 × 0.5 = 0.2, so
+        // c_l = 0.75 × 0.2 + 0.25 × 0.2 = 0.2; c_d = 0.75 × 0.025 + 0.25 × 0.01 = 0.02125.
+        assert!((p.cl(0.0) - 0.2).abs() < 1e-15 && (p.cd(0.0) - 0.02125).abs() < 1e-15);
+        // α = 0.2 is past p1's end (held at 0.8, 0.03): 0.75 × 0.8 + 0.25 × 1.4 = 0.95.
+        assert!((p.cl(0.2) - 0.95).abs() < 1e-15 && (p.cd(0.2) - 0.0275).abs() < 1e-15);
+        // Between rows the blend is exact: α = 0.05 → p1 0.5, p2 0.5 → 0.5.
+        assert!((p.cl(0.05) - 0.5).abs() < 1e-15);
+        // Held beyond the set: below the first Re the first polar, above the last the last.
+        assert_eq!(set.at(5e4, 0.0), p1);
+        assert_eq!(set.at(1e6, 0.0), p2);
+        assert_eq!(set.at(1e5, 0.0), p1);
+        // A second Mach number: M = 0.3 holds p2 alone, so at M = 0.1 (w = 1/3) and Re 1.5e5
+        // c_l(0) = (2/3) 0.2 + (1/3) 0.2 and c_l(0.2) = (2/3) 0.95 + (1/3) 1.4 = 1.1.
+        let set = PolarSet::new(vec![at(1e5, 0.0, &p1), at(3e5, 0.0, &p2), at(2e5, 0.3, &p2)]).unwrap();
+        assert!((set.at(1.5e5, 0.1).cl(0.2) - 1.1).abs() < 1e-14);
+        assert_eq!(set.at(1.5e5, 0.5), p2);
+        assert!(PolarSet::new(vec![]).is_err());
+        assert!(PolarSet::new(vec![at(1e5, 0.0, &p1), at(1e5, 0.0, &p2)]).is_err());
+        assert!(PolarSet::new(vec![at(0.0, 0.0, &p1)]).is_err());
+        assert!(PolarSet::new(vec![at(1e5, 1.0, &p1)]).is_err());
     }
 }

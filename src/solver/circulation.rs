@@ -34,7 +34,8 @@ pub(super) struct StepSections<'a> {
     /// Every section's fits.
     pub fits: &'a [SectionFits],
     pub states: &'a [SectionState],
-    pub static_lift: Option<&'a StaticLift>,
+    /// One per section.
+    pub static_lift: Option<&'a [StaticLift]>,
     /// Time step (s).
     pub dt: f64,
 }
@@ -61,7 +62,7 @@ struct AffineStep<'a> {
     g1: Vec<f64>,
     e0: Vec<f64>,
     e1: Vec<f64>,
-    static_lift: Option<&'a StaticLift>,
+    static_lift: Option<&'a [StaticLift]>,
 }
 
 fn affine_step<'a>(samples: &StepSamples, sections: &StepSections<'a>) -> AffineStep<'a> {
@@ -121,7 +122,7 @@ impl AffineStep<'_> {
                     let g = g0[j] + g1[j] * q;
                     let (ratio, d_ratio) = match frozen {
                         Some(s) => (s[j], 0.0),
-                        None => sl.ratio(self.e0[j] + self.e1[j] * q),
+                        None => sl[j].ratio(self.e0[j] + self.e1[j] * q),
                     };
                     r[j] = kf[j] * g * ratio - gamma[j];
                     slope[j] = kf[j] * (g1[j] * ratio + g * d_ratio * self.e1[j]);
@@ -170,7 +171,7 @@ pub(super) fn solve_circulation(
     let eq = affine_step(samples, sections);
     let n = eq.n;
     let frozen: Vec<f64> = match sections.static_lift {
-        Some(sl) => it.alpha_e.iter().map(|&a| sl.ratio(a).0).collect(),
+        Some(sl) => it.alpha_e.iter().zip(sl).map(|(&a, s)| s.ratio(a).0).collect(),
         None => Vec::new(),
     };
     let starts: Vec<(Vec<f64>, Option<&[f64]>)> = match sections.static_lift {

@@ -273,19 +273,20 @@ pub trait LiftingSystem {
     fn images(&self) -> &[DMat3];
     /// Blade 0 at time `t` (s).
     fn pose(&self, t: f64, pose: &mut BladePose);
-    /// Profile drag coefficient at section angle of attack `alpha` (rad).
-    fn drag_coefficient(&self, alpha: f64) -> f64;
-    /// `Q` contributed by camber (rad), removed before looking up drag.
-    fn camber_q(&self) -> f64;
+    /// Profile drag coefficient of section `j` at its angle of attack `alpha` (rad).
+    fn drag_coefficient(&self, j: usize, alpha: f64) -> f64;
+    /// `Q` contributed by camber at section `j` (rad), removed before looking up drag (each
+    /// section's own zero-lift angle where the sections' polars differ, a polar set).
+    fn camber_q(&self, j: usize) -> f64;
     /// The camber's downwash angle `−dz_c/dx` (rad) at chord point `ξ` when the sections
     /// have a mean line; `None`: the camber, if any, is folded into a uniform [`Self::camber_q`]
     /// only. Read by the lifting surface ([`Uvlm`]), which enforces tangency over the chord.
     fn camber_downwash(&self, _xi: f64) -> Option<f64> {
         None
     }
-    /// The static nonlinearity of the sections' airfoil polar, when they have one
-    /// ([`StaticLift`]); `None`: linear lift.
-    fn static_lift(&self) -> Option<&StaticLift> {
+    /// The static nonlinearity of the sections' airfoil polars, one per section, when they
+    /// have them ([`StaticLift`]); `None`: linear lift.
+    fn static_lift(&self) -> Option<&[StaticLift]> {
         None
     }
     /// The total force (N, all blades) of a step's loads along the wake axis: a rotor's

@@ -160,7 +160,7 @@ impl<S: LiftingSystem> Solver<S> {
             self.gamma[j] = sec.lift_factor[j] * sec.speed[j] * sec.semichord[j] * g;
             self.alpha_e[j] = self.model.effective_angle(&state, qj);
             if let Some(sl) = static_lift {
-                self.gamma[j] *= sl.ratio(self.alpha_e[j]).0;
+                self.gamma[j] *= sl[j].ratio(self.alpha_e[j]).0;
             }
         }
         lay_developed_wake(&mut self.wake, &self.pose.te, &self.gamma, &rigid, self.num.max_rows, self.num.dt);
@@ -408,11 +408,11 @@ impl<S: LiftingSystem> Solver<S> {
                 circ.kf[j],
                 self.rho,
                 v,
-                self.system.static_lift(),
+                self.system.static_lift().map(|sl| &sl[j]),
             );
             states.push(state);
             let lift_nc = 2.0 * self.rho * v * bb * bb * (pose.di_kin_dt[j] + di_ind);
-            let drag_coefficient = self.system.drag_coefficient(q - self.system.camber_q());
+            let drag_coefficient = self.system.drag_coefficient(j, q - self.system.camber_q(j));
             let flow =
                 SectionFlow { lift: lift_c + lift_nc, eps, drag_coefficient, rho: self.rho, speed: v, semichord: bb };
             section_force(&mut loads, pose, j, flow, step_no)?;

@@ -243,8 +243,10 @@ impl<S: LiftingSystem> Uvlm<S> {
         let (a, eps) = body.influence(system.images(), num.core_model, &num.cores, &kappa);
         let np = n * panels;
         let lu = LuFactors::new(a, np).ok_or("the lifting surface's influence matrix is singular")?;
+        // One camber for every section: a linear airfoil (polars, whose sections may differ,
+        // are refused above).
         let camber =
-            body.xi.iter().map(|&xi| system.camber_downwash(xi).map_or(0.0, |w| w - system.camber_q())).collect();
+            body.xi.iter().map(|&xi| system.camber_downwash(xi).map_or(0.0, |w| w - system.camber_q(0))).collect();
         Ok(Self {
             system,
             num,
@@ -498,7 +500,7 @@ impl<S: LiftingSystem> Uvlm<S> {
             // The induced angle: the wake, the rings' trailed sides and the other blades.
             let own: f64 = self.eps[j * np..(j + 1) * np].iter().zip(rings).map(|(e, g)| e * g).sum();
             let eps = ((0..m).map(|i| w[j * m + i]).sum::<f64>() / m as f64 + own) / v;
-            let drag_coefficient = self.system.drag_coefficient(pose.q_kin[j] + eps - self.system.camber_q());
+            let drag_coefficient = self.system.drag_coefficient(j, pose.q_kin[j] + eps - self.system.camber_q(j));
             let flow = SectionFlow { lift, eps, drag_coefficient, rho: self.rho, speed: v, semichord: b };
             section_force(&mut loads, pose, j, flow, step_no)?;
             loads.gamma.push(g_te);

@@ -170,10 +170,10 @@ impl LiftingSystem for Wing {
             (0..n).map(|j| 0.5 * PI * (th_d - h_dd / u - a * self.consts.semichord[j] * th_dd / u)).collect();
         pose.dq_kin_dxi = (0..n).map(|j| self.consts.semichord[j] * th_d / u).collect();
     }
-    fn drag_coefficient(&self, _alpha: f64) -> f64 {
+    fn drag_coefficient(&self, _j: usize, _alpha: f64) -> f64 {
         0.0
     }
-    fn camber_q(&self) -> f64 {
+    fn camber_q(&self, _j: usize) -> f64 {
         0.0
     }
     fn axial_force(&self, loads: &StepLoads) -> f64 {

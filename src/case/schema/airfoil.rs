@@ -60,8 +60,25 @@ pub enum Drag {
 pub enum PolarSource {
     /// `polar_alpha_deg_cl_cd`: rows `[α_deg, c_l, c_d]`.
     Table(Vec<[f64; 3]>),
-    /// `polar_name`: a shipped polar (`ullt polars` lists them).
+    /// `polar_name`: a shipped polar or polar set (`ullt polars` lists them).
     Shipped(String),
+    /// `polars_by_reynolds`: one airfoil's polars at several Reynolds (and Mach) numbers;
+    /// each section takes the polar at its own (`section::polar::PolarSet`).
+    ByReynolds(Vec<ReynoldsPolar>),
+}
+
+/// One polar of `polars_by_reynolds`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReynoldsPolar {
+    /// The Reynolds number the polar was computed or measured at.
+    pub reynolds: f64,
+    /// Its Mach number (default 0: incompressible). Polars at M > 0 hold compressibility
+    /// already: the case's `solver.compressibility` must then be off.
+    #[serde(default)]
+    pub mach: f64,
+    /// Rows `[α_deg, c_l, c_d]`, as `polar_alpha_deg_cl_cd`.
+    pub polar_alpha_deg_cl_cd: Vec<[f64; 3]>,
 }
 
 impl Airfoil {
@@ -119,9 +136,17 @@ pub struct AirfoilFile {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub polar_alpha_deg_cl_cd: Option<Vec<[f64; 3]>>,
     /// A shipped polar by name instead of a table (`ullt polars` lists them with their
-    /// sources), e.g. `"naca23012-tr824-re3e6"`.
+    /// sources), e.g. `"naca23012-tr824-re3e6"`, or a shipped polar set (polars by Reynolds
+    /// number), e.g. `"naca4412-xflr5-ncrit6"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub polar_name: Option<String>,
+    /// Polars of the airfoil by Reynolds (and Mach) number, `[{reynolds, mach,
+    /// polar_alpha_deg_cl_cd}, ...]` (2 to 40 polars): each section takes the polar at its
+    /// own Reynolds number `ρVc/μ` and Mach number `V/a`, linear in Re between the two that
+    /// bracket it (then in Mach), the end polars held beyond. The rules of
+    /// `polar_alpha_deg_cl_cd` hold for each polar and for the rest of the airfoil.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub polars_by_reynolds: Option<Vec<ReynoldsPolar>>,
 }
 
 impl From<Airfoil> for AirfoilFile {
@@ -136,6 +161,7 @@ impl From<Airfoil> for AirfoilFile {
             drag_table_cl_cd: None,
             polar_alpha_deg_cl_cd: None,
             polar_name: None,
+            polars_by_reynolds: None,
         };
         match a {
             Airfoil::Linear { camber, drag, .. } => {
@@ -152,6 +178,7 @@ impl From<Airfoil> for AirfoilFile {
             }
             Airfoil::Polar { polar: PolarSource::Table(rows), .. } => file.polar_alpha_deg_cl_cd = Some(rows),
             Airfoil::Polar { polar: PolarSource::Shipped(name), .. } => file.polar_name = Some(name),
+            Airfoil::Polar { polar: PolarSource::ByReynolds(set), .. } => file.polars_by_reynolds = Some(set),
         }
         file
     }
@@ -196,7 +223,8 @@ impl AirfoilFile {
     fn conflicts(&self) -> Vec<Conflict> {
         let mut out = Vec::new();
         let mut add = |field, rule, why| out.push(Conflict { field, rule, why });
-        let polar = self.polar_alpha_deg_cl_cd.is_some() || self.polar_name.is_some();
+        let polar =
+            self.polar_alpha_deg_cl_cd.is_some() || self.polar_name.is_some() || self.polars_by_reynolds.is_some();
         let drag_terms = [("cd0", self.cd0), ("cd1_per_rad", self.cd1_per_rad), ("cd2_per_rad2", self.cd2_per_rad2)];
         if polar {
             if self.mean_line.is_some() {
@@ -218,6 +246,14 @@ impl AirfoilFile {
                     "polar_name",
                     "must be absent with polar_alpha_deg_cl_cd",
                     "give polar_name or polar_alpha_deg_cl_cd, not both",
+                );
+            }
+            if self.polars_by_reynolds.is_some() && (self.polar_alpha_deg_cl_cd.is_some() || self.polar_name.is_some())
+            {
+                add(
+                    "polars_by_reynolds",
+                    "must be absent with polar_alpha_deg_cl_cd or polar_name",
+                    "give one polar source: polar_name, polar_alpha_deg_cl_cd or polars_by_reynolds",
                 );
             }
             return out;
@@ -249,10 +285,11 @@ impl TryFrom<AirfoilFile> for Airfoil {
             return Err(AirfoilConflicts(conflicts));
         }
         let lift_slope_per_rad = f.lift_slope_per_rad;
-        let polar = match (f.polar_alpha_deg_cl_cd, f.polar_name) {
-            (Some(rows), _) => Some(PolarSource::Table(rows)),
-            (None, Some(name)) => Some(PolarSource::Shipped(name)),
-            (None, None) => None,
+        let polar = match (f.polar_alpha_deg_cl_cd, f.polar_name, f.polars_by_reynolds) {
+            (Some(rows), _, _) => Some(PolarSource::Table(rows)),
+            (None, Some(name), _) => Some(PolarSource::Shipped(name)),
+            (None, None, Some(set)) => Some(PolarSource::ByReynolds(set)),
+            (None, None, None) => None,
         };
         if let Some(polar) = polar {
             return Ok(Airfoil::Polar { lift_slope_per_rad, polar });
@@ -304,6 +341,7 @@ const AIRFOIL_FIELDS: &[&str] = &[
     "drag_table_cl_cd",
     "polar_alpha_deg_cl_cd",
     "polar_name",
+    "polars_by_reynolds",
 ];
 
 #[cfg(test)]

@@ -51,7 +51,7 @@
 
 mod checker;
 mod parse;
-mod ranges;
+pub mod ranges;
 mod rotor;
 mod solver;
 mod wing;

@@ -112,6 +112,16 @@ pub const POLAR_ALPHA_DEG: Interval = Interval::closed(-180.0, 180.0, "deg");
 pub const POLAR_CL: Interval = Interval::closed(-5.0, 5.0, "");
 /// Drag coefficient of a polar row: a flat plate broadside is about 2.
 pub const POLAR_CD: Interval = Interval::open_closed(0.0, 3.0, "");
+/// Reynolds number of a polar of `polars_by_reynolds`: from small models (10³) to full-size
+/// wings (10⁹ is beyond any airfoil test).
+pub const POLAR_REYNOLDS: Interval = Interval::closed(1.0e3, 1.0e9, "");
+/// Mach number of a polar of `polars_by_reynolds`.
+pub const POLAR_MACH: Interval = Interval::closed_open(0.0, 0.95, "");
+/// The most polars of `polars_by_reynolds`.
+pub const MAX_POLARS_BY_REYNOLDS: usize = 40;
+/// Dynamic viscosity of air (Pa s): 1.79 × 10⁻⁵ at ISA sea level, 1.42 × 10⁻⁵ at the
+/// tropopause, 3 × 10⁻⁵ air at about 350 °C.
+pub const DYNAMIC_VISCOSITY_PA_S: Interval = Interval::closed(1.0e-6, 1.0e-4, "Pa s");
 /// Rotor speed (rev/min): from slow wind turbines to small model rotors; under 1 rpm the
 /// step's time and the wake's rows degenerate (the fuzz test found 5e-324 accepted, and
 /// its iteration matrix singular).

@@ -7,8 +7,10 @@
 
 use super::checker::{Checker, TABLE_END_SLACK};
 use super::ranges::*;
-use crate::case::polars::{shipped_polar, shipped_polars};
-use crate::case::schema::{Airfoil, Camber, Drag, Model, Motion, Operation, PolarSource, RotorCase, RotorSpec};
+use crate::case::polars::{shipped_polar, shipped_polar_names, shipped_polar_set};
+use crate::case::schema::{
+    Airfoil, Camber, Drag, Model, Motion, Operation, PolarSource, ReynoldsPolar, RotorCase, RotorSpec,
+};
 use crate::section::mean_line::MeanLine;
 
 impl Checker {
@@ -17,6 +19,7 @@ impl Checker {
         self.string("name", &case.name);
         let radius_ok = self.rotor_spec(&case.rotor);
         self.operation(&case.operation, &case.rotor, radius_ok, case.solver.compressibility);
+        self.polar_mach(case);
         self.motion(&case.motion, &case.rotor, radius_ok);
         self.solver_common(&case.solver);
         self.solver_rotor(&case.solver);
@@ -33,6 +36,7 @@ impl Checker {
                 let field = match polar {
                     PolarSource::Shipped(_) => "polar_name",
                     PolarSource::Table(_) => "polar_alpha_deg_cl_cd",
+                    PolarSource::ByReynolds(_) => "polars_by_reynolds",
                 };
                 self.err(
                     format!("solver.models[{i}]"),
@@ -42,6 +46,23 @@ impl Checker {
                          use lift_slope_per_rad with a mean_line, or run \"usll\", \"ll\" or \"bemt\""
                     ),
                 );
+            }
+        }
+    }
+
+    /// Polars at a Mach number above 0 hold compressibility already: the Prandtl-Glauert
+    /// factor on top of them would count it twice.
+    fn polar_mach(&mut self, case: &RotorCase) {
+        if let Airfoil::Polar { polar: PolarSource::ByReynolds(set), .. } = &case.rotor.airfoil {
+            if let Some(i) = set.iter().position(|p| p.mach > 0.0) {
+                if case.solver.compressibility {
+                    self.err(
+                        format!("rotor.airfoil.polars_by_reynolds[{i}].mach"),
+                        fmt_f64(set[i].mach),
+                        "a polar at M > 0 holds compressibility already: set solver.compressibility to false \
+                         (the Prandtl-Glauert factor would count it twice)",
+                    );
+                }
             }
         }
     }
@@ -279,7 +300,10 @@ impl Checker {
                 self.drag(path, drag);
             }
             Airfoil::Polar { polar: PolarSource::Shipped(name), .. } => self.polar_name(path, name),
-            Airfoil::Polar { polar: PolarSource::Table(rows), .. } => self.polar_table(path, rows),
+            Airfoil::Polar { polar: PolarSource::Table(rows), .. } => {
+                self.polar_table(&format!("{path}.polar_alpha_deg_cl_cd"), rows)
+            }
+            Airfoil::Polar { polar: PolarSource::ByReynolds(set), .. } => self.polars_by_reynolds(path, set),
         }
     }
 
@@ -332,8 +356,8 @@ impl Checker {
 
     /// A shipped polar's name.
     fn polar_name(&mut self, path: &str, name: &str) {
-        if shipped_polar(name).is_none() {
-            let names: Vec<&str> = shipped_polars().iter().map(|p| p.name).collect();
+        if shipped_polar(name).is_none() && shipped_polar_set(name).is_none() {
+            let names = shipped_polar_names();
             self.err(
                 format!("{path}.polar_name"),
                 short_name(name),
@@ -342,10 +366,41 @@ impl Checker {
         }
     }
 
-    /// A polar table `[α_deg, c_l, c_d]`: 2 to [`MAX_TABLE_ROWS`] rows, α rising, values in
-    /// range, and a zero-lift angle (c_l rising through 0 between two rows).
-    fn polar_table(&mut self, path: &str, rows: &[[f64; 3]]) {
-        let field = format!("{path}.polar_alpha_deg_cl_cd");
+    /// Polars by Reynolds number: 1 to [`MAX_POLARS_BY_REYNOLDS`], each Reynolds and Mach
+    /// number in range, no two polars at the same pair, each table a polar table.
+    fn polars_by_reynolds(&mut self, path: &str, set: &[ReynoldsPolar]) {
+        let field = format!("{path}.polars_by_reynolds");
+        if set.is_empty() || set.len() > MAX_POLARS_BY_REYNOLDS {
+            self.err(
+                &field,
+                format!("{} polars", set.len()),
+                format!("give 1 to {MAX_POLARS_BY_REYNOLDS} polars {{reynolds, mach, polar_alpha_deg_cl_cd}}"),
+            );
+            return;
+        }
+        for (i, p) in set.iter().enumerate() {
+            let f = format!("{field}[{i}]");
+            self.real(&format!("{f}.reynolds"), p.reynolds, POLAR_REYNOLDS);
+            self.real(&format!("{f}.mach"), p.mach, POLAR_MACH);
+            if let Some(k) = set[..i].iter().position(|q| q.reynolds == p.reynolds && q.mach == p.mach) {
+                self.err(
+                    format!("{f}.reynolds"),
+                    fmt_f64(p.reynolds),
+                    format!(
+                        "polars {k} and {i} are both at Re = {}, M = {}; keep one",
+                        fmt_f64(p.reynolds),
+                        fmt_f64(p.mach)
+                    ),
+                );
+            }
+            self.polar_table(&format!("{f}.polar_alpha_deg_cl_cd"), &p.polar_alpha_deg_cl_cd);
+        }
+    }
+
+    /// A polar table `[α_deg, c_l, c_d]` at `field`: 2 to [`MAX_TABLE_ROWS`] rows, α rising,
+    /// values in range, and a zero-lift angle (c_l rising through 0 between two rows).
+    fn polar_table(&mut self, field: &str, rows: &[[f64; 3]]) {
+        let field = field.to_string();
         if rows.len() < 2 {
             self.err(&field, format!("{} rows", rows.len()), "a polar needs at least 2 rows [alpha_deg, c_l, c_d]");
             return;
@@ -382,6 +437,9 @@ impl Checker {
         let v_ok = self.real("operation.axial_speed_m_s", o.axial_speed_m_s, AXIAL_SPEED_M_S);
         self.real("operation.air_density_kg_m3", o.air_density_kg_m3, AIR_DENSITY_KG_M3);
         let a_ok = self.real("operation.speed_of_sound_m_s", o.speed_of_sound_m_s, SPEED_OF_SOUND_M_S);
+        if let Some(mu) = o.dynamic_viscosity_pa_s {
+            self.real("operation.dynamic_viscosity_pa_s", mu, DYNAMIC_VISCOSITY_PA_S);
+        }
         let absolute_pitch = r.geometry_table.is_some();
         match (o.collective_deg, o.collective_075r_deg) {
             (Some(c), None) => _ = self.real("operation.collective_deg", c, COLLECTIVE_DEG),

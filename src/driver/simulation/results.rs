@@ -119,6 +119,7 @@ fn span_means(sim: &Simulation, sys: &Rotor) -> Option<Box<SpanMeans>> {
         .collect();
     Some(Box::new(SpanMeans {
         r_over_radius: sys.r.iter().map(|r| r / sys.radius).collect(),
+        reynolds_number: sys.reynolds.clone(),
         circulation_m2_s: g,
         lift_n_per_m: l,
         induced_angle_deg: a,
