@@ -23,11 +23,17 @@
 //!
 //! `--vary` specs: names and ranges from pieces (edge numbers, long lists, bad indices)
 //! through [`parse_vary`] and [`point_cases`]: refused in one short line, or every point a
-//! valid case priced finitely. (APC geometry files have no reader yet, issue 26: nothing to
-//! fuzz there.)
+//! valid case priced finitely.
+//!
+//! APC geometry files (issue 26): mutations of the three shipped `*-PERF.PE0` files (the
+//! same line mutations as the polar files) through [`parse_apc_geometry`]: each decided
+//! within a second, refused naming a line of the file with one short line, or read into
+//! 2 to 1000 stations rising within the radius, with positive chords, whose case table a
+//! case accepts or refuses with its field errors (never a panic).
 
 use serde_json::{json, Value};
 use std::time::{Duration, Instant};
+use ullt::case::apc_file::{parse_apc_geometry, MAX_APC_STATIONS};
 use ullt::case::polar_file::{linear_fit, parse_polar, MAX_POLAR_ROWS};
 use ullt::case::result::NULL_FIELDS;
 use ullt::case::sweep::{parse_vary, MAX_POINTS};
@@ -684,4 +690,54 @@ fn polar_and_sweep_errors_quote_long_input_cut_by_the_case_rule() {
     let e = cli(&["sweep", "bo105-hover", "--vary", &format!("rpm={}", long_number())]).unwrap_err();
     short(&e.message, "point");
     assert!(e.message.contains("rpm = 1e299"), "{e:?}");
+}
+
+#[test]
+fn mutated_apc_geometry_files_are_refused_naming_the_line_or_read_whole() {
+    let start = Instant::now();
+    let mut rng = Rng(SEED ^ 0xa9c);
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/apc-geometry");
+    let bases: Vec<String> = ["10x7SF-PERF.PE0", "16x8E-PERF.PE0", "42x4-PERF.PE0"]
+        .iter()
+        .map(|f| std::fs::read_to_string(format!("{dir}/{f}")).unwrap())
+        .collect();
+    let (mut read, mut refused) = (0, 0);
+    for n in 0..POLAR_INPUTS {
+        let base = rng.pick(&bases).clone();
+        let (text, what) = mutate_polar(&mut rng, &base);
+        let label = format!("APC file {n}: {what}");
+        let t0 = Instant::now();
+        let verdict =
+            std::panic::catch_unwind(|| parse_apc_geometry(&text)).unwrap_or_else(|_| panic!("panic on {label}"));
+        match verdict {
+            Err(e) => {
+                refused += 1;
+                let line = e.to_string();
+                assert!(e.line <= text.lines().count() + 1, "{label}: line {} of {}", e.line, text.lines().count());
+                assert!(!line.contains('\n') && line.len() < 400, "{label}: a long message: {line:?}");
+                assert!(quotes_short(&line), "{label}: quotes a long piece of the file: {line:.400}");
+            }
+            Ok(g) => {
+                read += 1;
+                assert!((2..=MAX_APC_STATIONS).contains(&g.stations.len()), "{label}: {} stations", g.stations.len());
+                assert!(g.stations.windows(2).all(|w| w[0].station_in < w[1].station_in), "{label}: not rising");
+                assert!(g.stations.iter().all(|s| s.chord_in > 0.0 && s.station_in <= g.radius_in), "{label}");
+                assert!(g.radius_in > 0.0 && g.blades >= 1, "{label}");
+                // Its case: accepted, or refused with field errors; never a panic.
+                let case = ullt::case::presets::propeller_case(
+                    "fuzz",
+                    (g.blades, g.radius_m(), g.case_table().0),
+                    ullt::case::presets::polar_set_airfoil("naca4412-xflr5-ncrit6"),
+                    5000.0,
+                    0.3,
+                );
+                let json = serde_json::to_string(&case).unwrap();
+                let _ =
+                    std::panic::catch_unwind(|| parse_case(&json)).unwrap_or_else(|_| panic!("case panic: {label}"));
+            }
+        }
+        assert!(t0.elapsed() < Duration::from_secs(1), "{label}: took {:?}", t0.elapsed());
+    }
+    println!("{POLAR_INPUTS} APC files: {read} read, {refused} refused, in {:.2} s", start.elapsed().as_secs_f64());
+    assert!(read > 100 && refused > 100, "the mutations reach both sides: {read} / {refused}");
 }
