@@ -140,14 +140,50 @@ pub fn parse_polar(text: &str) -> String {
     }
 }
 
-/// The shipped airfoil polars as JSON `[{"name", "description", "polar_alpha_deg_cl_cd"}]`.
+/// The shipped airfoil polars as JSON `[{"name", "description", "polar_alpha_deg_cl_cd"}]`,
+/// then the shipped polar sets (polars by Reynolds number) as `{"name", "description",
+/// "polars": N}`.
 #[wasm_bindgen]
 pub fn shipped_polars_json() -> String {
     let list: Vec<serde_json::Value> = crate::case::polars::shipped_polars()
         .iter()
         .map(|p| serde_json::json!({ "name": p.name, "description": p.description, "polar_alpha_deg_cl_cd": p.rows }))
+        .chain(
+            crate::case::polars::shipped_polar_sets()
+                .iter()
+                .map(|p| serde_json::json!({ "name": p.name, "description": p.description, "polars": p.files.len() })),
+        )
         .collect();
     serde_json::Value::Array(list).to_string()
+}
+
+/// An APC propeller geometry file (`*-PERF.PE0`) read by the engine's one reader
+/// (`case::apc_file`, as `ullt propeller`): JSON `{"ok": true, "name", "blades", "radius_m",
+/// "geometry_table" (the case's rows [r/R, c/R, β_deg]), "raised_rows" (rows whose c/R was
+/// raised to the case's least), "stations", "airfoils", "polar_name" (the shipped set of the
+/// file's tip airfoil, null when none)}` or `{"ok": false, "line", "message"}`.
+#[wasm_bindgen]
+pub fn parse_apc_geometry(text: &str) -> String {
+    use crate::case::apc_file;
+    match apc_file::parse_apc_geometry(text) {
+        Ok(g) => {
+            let (table, raised) = g.case_table();
+            let polar = g.airfoils.last().and_then(|a| apc_file::polar_set_for_airfoil(&a.name));
+            serde_json::json!({
+                "ok": true,
+                "name": g.name,
+                "blades": g.blades,
+                "radius_m": g.radius_m(),
+                "geometry_table": table,
+                "raised_rows": raised,
+                "stations": g.stations.len(),
+                "airfoils": g.airfoils,
+                "polar_name": polar,
+            })
+            .to_string()
+        }
+        Err(e) => serde_json::json!({ "ok": false, "line": e.line, "message": e.to_string() }).to_string(),
+    }
 }
 
 /// One model's run of a case, stepped from JavaScript (a worker calls `advance` in chunks

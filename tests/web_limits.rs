@@ -31,6 +31,7 @@ fn the_page_caps_case_text_like_the_engine() {
     assert_eq!(js_const("share.js", "MAX_NESTING"), MAX_CASE_NESTING);
     assert_eq!(js_const("share.js", "MAX_VALUE_CHARS"), MAX_VALUE_CHARS);
     assert_eq!(js_const("polar-input.js", "MAX_POLAR_BYTES"), MAX_POLAR_FILE_BYTES);
+    assert_eq!(js_const("polar-input.js", "MAX_APC_BYTES"), ullt::case::apc_file::MAX_APC_FILE_BYTES);
 }
 
 /// The engine refuses a case nested deeper than `MAX_CASE_NESTING` before parsing it, and

@@ -144,6 +144,7 @@ const sweepPanel = new SweepPanel({
   engineUrl: ENGINE_URL,
 });
 const polarInput = new PolarInput(state);
+polarInput.onCase = (c) => casePanel.loadForeign(c); // an APC geometry file's case
 // A field's label for the out-of-date note: the form's, a harmonic row by its list, else the path.
 const fieldLabel = (p) => {
   const path = normalizePath(p);

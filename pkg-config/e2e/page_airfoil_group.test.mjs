@@ -106,15 +106,12 @@ test("the airfoil group: everything that sets the lift and drag, what the case u
     for (const f of DRAG_POLYNOMIAL) assert.equal(g.fields[f].disabled, true);
     assert.equal(await formCaseJson(p), text, "form → case is the file's case");
 
-    // apc-10x7sf: a fitted zero-lift angle (editable) and the NACA 4412 polar's drag as a table.
+    // apc-10x7sf: the NACA 4412 polar set by Reynolds number (issue 26), chosen in the menu; camber and drag fields overridden.
     await choosePreset(p, "apc-10x7sf");
     g = await airfoilGroup(p);
-    assert.match(g.uses, /drag: table of 33 \(c_l, c_d\) points.*NACA 4412, Re 8e4/, g.uses);
-    assert.match(g.polarChosen, /^none \(.*drag table of 33 points\)$/, `the menu: ${g.polarChosen}`);
-    assert.equal(g.fields["rotor.airfoil.zero_lift_angle_deg"].disabled, false);
-    const alphaL0 = JSON.parse(await presetJson(p, "apc-10x7sf")).rotor.airfoil.zero_lift_angle_deg;
-    assert.ok(alphaL0 < -3.7 && alphaL0 > -3.8, `the fitted zero-lift angle ${alphaL0}`);
-    assert.equal(g.fields["rotor.airfoil.zero_lift_angle_deg"].value, String(Number(alphaL0.toPrecision(6))));
+    assert.match(g.uses, /lift: the shipped polar set naca4412-xflr5-ncrit6 \(NACA 4412, Re 3e4\.\.5e5.*each section at its Reynolds number/, g.uses);
+    assert.equal(await p.locator("#polar-select").inputValue(), "naca4412-xflr5-ncrit6");
+    assert.equal(g.fields["rotor.airfoil.zero_lift_angle_deg"].disabled, true);
     for (const f of DRAG_POLYNOMIAL) assert.equal(g.fields[f].disabled, true);
     assert.equal(await formCaseJson(p), await presetJson(p, "apc-10x7sf"), "form → case is the preset's case");
     await p.locator('#case-form fieldset:has(#polar-select)').screenshot({ path: path.join(outDir(), "airfoil-group-apc.png") });

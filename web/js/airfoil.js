@@ -30,7 +30,7 @@ function polynomialText(a) {
 /** The drag in a few words, for the polar menu's "none" option: "drag table of 14 points", "drag polynomial", "no drag". */
 export function dragShort(a) {
   if (!a) return "";
-  if (a.polar_name || a.polar_alpha_deg_cl_cd) return "the polar's drag";
+  if (a.polar_name || a.polar_alpha_deg_cl_cd || a.polars_by_reynolds) return "the polar's drag";
   if (Array.isArray(a.drag_table_cl_cd)) return `drag table of ${a.drag_table_cl_cd.length} points`;
   return polynomialText(a) ? "drag polynomial" : "no profile drag";
 }
@@ -44,8 +44,11 @@ export function dragShort(a) {
 export function airfoilUses(a, { dragTables = [], polars = [] } = {}) {
   if (!a) return { lift: "", drag: "" };
   const slope = typeof a.lift_slope_per_rad === "number" ? `${displayNumber(a.lift_slope_per_rad)} /rad` : "?";
+  const shipped = a.polar_name ? polars.find((p) => p.name === a.polar_name) : null;
   const polar = a.polar_name
-    ? `the shipped polar ${a.polar_name}${(() => { const d = polars.find((p) => p.name === a.polar_name)?.description; return d ? ` (${d})` : ""; })()}`
+    ? `the shipped polar${shipped?.polars ? " set" : ""} ${a.polar_name}${shipped?.description ? ` (${shipped.description})` : ""}${shipped?.polars ? ", each section at its Reynolds number" : ""}`
+    : Array.isArray(a.polars_by_reynolds)
+      ? `the case's ${a.polars_by_reynolds.length} polars by Reynolds number, each section at its own`
     : Array.isArray(a.polar_alpha_deg_cl_cd)
       ? `the case's polar table of ${a.polar_alpha_deg_cl_cd.length} (α, c_l, c_d) rows, α ${displayNumber(a.polar_alpha_deg_cl_cd[0][0])}…${displayNumber(a.polar_alpha_deg_cl_cd[a.polar_alpha_deg_cl_cd.length - 1][0])}°`
       : null;

@@ -122,6 +122,7 @@ export class CaseForm {
     if (!a) return;
     delete a.polar_name;
     delete a.polar_alpha_deg_cl_cd;
+    delete a.polars_by_reynolds;
     if (polar) Object.assign(a, polar);
     this.onChange();
   }

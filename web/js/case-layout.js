@@ -14,7 +14,7 @@ import { choicesOf, defaultOf, defaultText, limitOf, limitText, modelsFor, wakeS
 export const KNOT_M_S = 1852 / 3600;
 
 /** The members of `rotor.airfoil` that give a polar (either one). */
-export const POLAR_PATHS = ["rotor.airfoil.polar_name", "rotor.airfoil.polar_alpha_deg_cl_cd"];
+export const POLAR_PATHS = ["rotor.airfoil.polar_name", "rotor.airfoil.polar_alpha_deg_cl_cd", "rotor.airfoil.polars_by_reynolds"];
 
 const SPEED_UNITS = [
   { id: "m/s", factor: 1 },

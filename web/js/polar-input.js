@@ -6,7 +6,10 @@
 // case's rotor.airfoil (CaseForm.setPolar): the fields it overrides (zero-lift angle, mean
 // line, drag polynomial, drag table) are disabled and left out of the case, their text
 // kept for "none". A bad file is refused with its line and what was expected there; the
-// case is unchanged.
+// case is unchanged. Beside it, an APC propeller geometry file (*-PERF.PE0, read by the
+// engine's `parse_apc_geometry`, the reader of `ullt propeller`) puts its blade (blades,
+// radius, the [r/R, c/R, β] table, the cutout at its first station, β as tabulated) and its
+// tip airfoil's polar set into the case, the rest of the case kept (`onCase` loads it).
 import { $, hideMessage, showMessage } from "./dom.js";
 import { formatQuantity } from "./numbers.js";
 import { airfoilUses, dragShort } from "./airfoil.js";
@@ -14,6 +17,8 @@ import { catalog } from "./catalog.js";
 
 /** The most bytes a polar file may hold: the engine's MAX_POLAR_FILE_BYTES (tests/web_limits.rs holds them equal). */
 const MAX_POLAR_BYTES = 1 << 20;
+/** The most bytes an APC geometry file may hold: the engine's MAX_APC_FILE_BYTES (tests/web_limits.rs). */
+const MAX_APC_BYTES = 1 << 20;
 
 export class PolarInput {
   /**
@@ -33,6 +38,43 @@ export class PolarInput {
       this.file.value = "";
       if (f) await this.loadFile(f);
     });
+    this.apcFile = $("#apc-file-input");
+    $("#apc-file-btn").addEventListener("click", () => this.apcFile.click());
+    this.apcFile.addEventListener("change", async () => {
+      const f = this.apcFile.files?.[0];
+      this.apcFile.value = "";
+      if (f) await this.loadApcFile(f);
+    });
+    /** Loads a case into the form (the page sets it: the case panel's loadForeign). */
+    this.onCase = null;
+  }
+
+  /** Reads an APC geometry file with the engine's reader and puts its blade and polar set into the case. */
+  async loadApcFile(file) {
+    if (file.size > MAX_APC_BYTES) {
+      showMessage(`Cannot read the APC geometry file "${file.name}": it is ${file.size} bytes; one is at most ${MAX_APC_BYTES} bytes. The case is unchanged.`);
+      return;
+    }
+    const verdict = JSON.parse(this.state.engine.parse_apc_geometry(await file.text()));
+    if (!verdict.ok) {
+      showMessage(`Cannot read the APC geometry file "${file.name}": ${verdict.message}. The case is unchanged.`);
+      return;
+    }
+    const c = structuredClone(this.state.form.readCase().caseObj);
+    if (c.kind !== "rotor") return;
+    const r = c.rotor;
+    for (const k of ["root_cutout_m", "chord_m", "chord_table_m", "twist_deg_per_m", "twist_zero_station_m", "twist_table_deg"]) delete r[k];
+    Object.assign(r, { blades: verdict.blades, radius_m: verdict.radius_m, geometry_table: verdict.geometry_table });
+    delete c.operation.collective_deg;
+    delete c.operation.collective_075r_deg;
+    if (verdict.polar_name) r.airfoil = { lift_slope_per_rad: 2 * Math.PI, polar_name: verdict.polar_name };
+    c.name = `apc-${verdict.name.toLowerCase()}`;
+    hideMessage();
+    this.onCase?.(c);
+    const airfoils = verdict.airfoils.map((a) => `${a.name} at ${a.station_in} in`).join(", ");
+    this.status.textContent = `${file.name}: ${verdict.name}, ${verdict.blades} blades, R ${formatQuantity(verdict.radius_m, "position")} m, ${verdict.stations} stations` +
+      (airfoils ? ` (airfoils ${airfoils})` : "") +
+      (verdict.polar_name ? `; polars ${verdict.polar_name}` : "; no shipped polar set for its airfoil: the case's airfoil kept");
   }
 
   /** Fills the menu from the engine's shipped polars. */
@@ -59,11 +101,11 @@ export class PolarInput {
   show(caseObj) {
     const a = caseObj.rotor?.airfoil;
     if (!a || !this.none) return;
-    const polar = a.polar_name || a.polar_alpha_deg_cl_cd;
+    const polar = a.polar_name || a.polar_alpha_deg_cl_cd || a.polars_by_reynolds;
     // "none" says what the section has without a polar: a drag table, the polynomial, no drag.
     this.none.textContent = polar ? "none (linear lift, the fields below)" : `none (${dragShort(a)})`;
     if (a.polar_name) this.select.value = a.polar_name;
-    else if (a.polar_alpha_deg_cl_cd) this.select.value = "file";
+    else if (a.polar_alpha_deg_cl_cd || a.polars_by_reynolds) this.select.value = "file";
     else this.select.value = "";
     const { lift, drag } = airfoilUses(a, { dragTables: catalog().drag_tables ?? [], polars: this.polars ?? [] });
     this.uses.replaceChildren(...[lift, drag].map((t) => Object.assign(document.createElement("span"), { textContent: t })));
