@@ -24,7 +24,7 @@ fn bo105_drag_is_the_cited_23012_polar() {
     let al0 = rotor.airfoil.zero_lift_angle();
     for &[cl, cd] in &T {
         let alpha = cl / a0 + al0;
-        assert!((rotor.drag_coefficient(alpha) - cd).abs() < 1e-12, "at the point c_l = {cl}");
+        assert!((rotor.drag_coefficient(0, alpha) - cd).abs() < 1e-12, "at the point c_l = {cl}");
     }
     // Midway between two points: their mean; beyond the ends: the end values.
     let mid = 0.5 * (T[8][0] + T[9][0]);

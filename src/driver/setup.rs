@@ -215,7 +215,7 @@ pub fn rotor(case: &RotorCase) -> Result<Rotor, String> {
         omega: per_rev * omega,
         phase: phase_deg * DEG,
     };
-    Ok(Rotor::new(RotorInput {
+    Rotor::new(RotorInput {
         blades: rs.blades,
         radius: rs.radius_m,
         root_cutout: root_cutout_m(rs),
@@ -238,7 +238,7 @@ pub fn rotor(case: &RotorCase) -> Result<Rotor, String> {
             .collect(),
         flap_harmonics: case.motion.flap.iter().map(|f| harmonic(f.tip_amplitude_m, f.per_rev, f.phase_deg)).collect(),
         sections: case.solver.sections as usize,
-    })?)
+    })
 }
 
 /// The case's airfoil in the engine's units (angles in rad): a camber (the zero-lift angle
