@@ -71,12 +71,16 @@ fn the_presets_are_the_files_blades() {
         // Only the 4.2x4's rounded tip (0.0012 in, c/R 0.00057) is raised to c/R 0.001.
         let want: Vec<usize> = if name == "apc-4.2x4" { vec![table.len() - 1] } else { vec![] };
         assert_eq!(raised, want, "{name}");
+        // r/R and c/R to 9 decimals: within 5e-10 of the quotients.
         for (i, (t, s)) in table.iter().zip(&g.stations).enumerate() {
-            assert_eq!(t[0], s.station_in / g.radius_in);
+            assert!((t[0] - s.station_in / g.radius_in).abs() <= 5e-10, "{name} row {i}");
             assert_eq!(t[2], s.twist_deg);
             if !raised.contains(&i) {
-                assert_eq!(t[1], s.chord_in / g.radius_in);
+                assert!((t[1] - s.chord_in / g.radius_in).abs() <= 5e-10, "{name} row {i}");
             }
+        }
+        if name == "apc-10x7sf" {
+            assert_eq!(table[0], [0.16796, 0.13, 36.7926], "the first station as the file writes it, over 5 in");
         }
     }
 }

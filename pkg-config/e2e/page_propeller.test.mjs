@@ -1,6 +1,6 @@
-//! A propeller as its data come (issue 13 item 6): the apc-10x7sf preset, whose blade is a UIUC table [r/R, c/R, β], loads into the form without losing the table, runs on the page to the native numbers, and comes back exactly from a share link; the chord and twist choices move together.
+//! A propeller as its data come (issue 13 item 6): the apc-10x7sf-uiuc preset, whose blade is the UIUC table [r/R, c/R, β], loads into the form without losing the table, runs on the page to the native numbers, and comes back exactly from a share link; the chord and twist choices move together.
 //
-// Expectations: the preset's JSON from `ullt preset apc-10x7sf` (the form's case equals it,
+// Expectations: the preset's JSON from `ullt preset apc-10x7sf-uiuc` (the form's case equals it,
 // deep); the native `ullt run` of the case the page ran (mean thrust and propeller C_T,
 // C_P, η, 1e-6 relative, as page_bo105_native); the sender's page for the link (exact).
 import { test } from "node:test";
@@ -15,15 +15,15 @@ const TOL = 1e-6;
 
 const checked = (page, name) => page.evaluate((n) => document.querySelector(`input[name="choice-${n}"]:checked`)?.value, name);
 
-test("apc-10x7sf: the UIUC table in the form, a run equal to native, a link back", { timeout: 900_000 }, async () => {
+test("apc-10x7sf-uiuc: the UIUC table in the form, a run equal to native, a link back", { timeout: 900_000 }, async () => {
   const server = await servePage();
   const browser = await launchBrowser();
   try {
     const page = await newPage(browser);
     await page.goto(pageUrl(server.url));
     await waitReady(page);
-    await choosePreset(page, "apc-10x7sf");
-    const preset = JSON.parse(native(["preset", "apc-10x7sf"]));
+    await choosePreset(page, "apc-10x7sf-uiuc");
+    const preset = JSON.parse(native(["preset", "apc-10x7sf-uiuc"]));
     assert.deepEqual(JSON.parse(await formCaseJson(page)), preset, "the form holds the preset, table and all");
     assert.deepEqual([await checked(page, "chord"), await checked(page, "twist"), await checked(page, "collective")], ["uiuc", "uiuc", "none"]);
     const table = await page.inputValue('.field[data-path="rotor.geometry_table"] textarea');

@@ -44,6 +44,9 @@ pub const MAX_APC_BLADES: u32 = 20;
 /// Half the last digit of `RADIUS`, which the files write to 0.01 in: a last station up to
 /// this far beyond it is the tip, and the radius is then that station's.
 pub const RADIUS_ROUNDING_IN: f64 = 0.005;
+/// The decimals r/R and c/R are rounded to in [`ApcGeometry::geometry_table`].
+pub const RATIO_DECIMALS: i32 = 9;
+const RATIO_SCALE: f64 = 1e9;
 /// Metres per inch.
 pub const INCH_M: f64 = 0.0254;
 
@@ -107,12 +110,14 @@ pub struct ApcGeometry {
 }
 
 impl ApcGeometry {
-    /// The blade as `rotor.geometry_table` rows `[r/R, c/R, β_deg]`.
+    /// The blade as `rotor.geometry_table` rows `[r/R, c/R, β_deg]`, r/R and c/R rounded to
+    /// 9 decimals ([`RATIO_DECIMALS`]): the file's 0.0001 in over a radius of a few inches,
+    /// exact where the radius divides them (5 in, 8 in: `0.8398 / 5` reads `0.16796`, not
+    /// `0.16796000000000001`) and within 5 × 10⁻¹⁰ otherwise, so that the table reads as the
+    /// file writes it.
     pub fn geometry_table(&self) -> Vec<[f64; 3]> {
-        self.stations
-            .iter()
-            .map(|s| [s.station_in / self.radius_in, s.chord_in / self.radius_in, s.twist_deg])
-            .collect()
+        let ratio = |x: f64| (x / self.radius_in * RATIO_SCALE).round() / RATIO_SCALE;
+        self.stations.iter().map(|s| [ratio(s.station_in), ratio(s.chord_in), s.twist_deg]).collect()
     }
 
     /// The blade as a case's `rotor.geometry_table`: [`Self::geometry_table`] with every c/R
@@ -370,6 +375,9 @@ mod tests {
         let g = parse_apc_geometry(FILE).unwrap();
         assert_eq!((g.name.as_str(), g.radius_in, g.blades, g.hub_transition_in), ("4x4", 2.0, 3, None));
         assert_eq!(g.geometry_table(), vec![[0.5, 0.25, 30.0], [1.0, 0.2, 20.0]]);
+        let mut odd = g.clone();
+        odd.radius_in = 3.0;
+        assert_eq!(odd.geometry_table()[0], [0.333333333, 0.166666667, 30.0], "9 decimals");
         assert_eq!(g.airfoils, vec![ApcAirfoil { station_in: 1.0, name: "CLARK-Y".into() }]);
         assert!((g.beta_deg_at(0.75) - 25.0).abs() < 1e-12);
     }
