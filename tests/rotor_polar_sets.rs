@@ -141,3 +141,28 @@ fn the_viscosity_sets_the_reynolds_number() {
     let text = serde_json::to_string(&Case::Rotor(rotor_preset("bo105-hover"))).unwrap();
     assert!(!text.contains("dynamic_viscosity_pa_s") && !text.contains("polars_by_reynolds"));
 }
+
+/// Regression (issue 26): USLL's circulation on deep-stalled sections (past the polar's
+/// table, held flat) fell into a spanwise and step-to-step sawtooth when it was scaled by
+/// the secant ratio at Theodorsen's `α_E` instead of its own `G`: the 4.2x4 at its preset
+/// point gave a power of 0.89 W against LL's 6.35 W (an efficiency above 1). In steady flow
+/// the two lifting lines solve the same static polar: USLL must give LL's thrust and power
+/// (0.5%; they agree to 0.1% with the fix), and its thrust must not alternate from step to
+/// step (the last 8 steps within 0.5% of their mean; the sawtooth swung them by 4%).
+#[test]
+fn usll_on_deep_stalled_sections_gives_lls_steady_loads() {
+    let mut c = rotor_preset("apc-4.2x4");
+    c.solver.revolutions = Some(4.0);
+    c.solver.convergence_tolerance = None;
+    let (usll, ll) = (run_rotor(&c, Model::Usll), run_rotor(&c, Model::Ll));
+    let (u, l) = (&usll.mean_last_rev, &ll.mean_last_rev);
+    println!(
+        "apc-4.2x4: USLL T {:.4} N, P {:.4} W; LL T {:.4} N, P {:.4} W",
+        u.thrust_n, u.power_w, l.thrust_n, l.power_w
+    );
+    assert!((u.thrust_n - l.thrust_n).abs() <= 5e-3 * l.thrust_n, "thrust: USLL {} vs LL {}", u.thrust_n, l.thrust_n);
+    assert!((u.power_w - l.power_w).abs() <= 5e-3 * l.power_w, "power: USLL {} vs LL {}", u.power_w, l.power_w);
+    let last = &usll.thrust_n[usll.thrust_n.len() - 8..];
+    let mean = last.iter().sum::<f64>() / 8.0;
+    assert!(last.iter().all(|t| (t - mean).abs() <= 5e-3 * mean), "USLL thrust alternates: {last:?}");
+}

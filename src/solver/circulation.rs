@@ -1,5 +1,6 @@
 //! Phase 4 of a lifting-line step: the bound circulation `Γ_j = K_j (g0_j + g1_j Q_j)`
-//! (with a polar, times the secant ratio `s(α_E)`, [`StaticLift`]) with
+//! (with a polar, times the secant ratio `s(G_j)` at its own angle `G_j = g0_j + g1_j Q_j`,
+//! [`StaticLift`]) with
 //! `Q_j = Q_kin + Σ_k w_k (w_old + A Γ)`, by Newton's method on the affine fixed point,
 //! starting from the last step's `Γ` (module docs of `solver`, phase 4). Free functions of
 //! plain arrays: the step's samples, the sections' constants and states.
@@ -44,7 +45,8 @@ pub(super) struct StepSections<'a> {
 pub(super) struct Iteration<'a> {
     /// The last step's circulation.
     pub gamma: &'a [f64],
-    /// The last step's effective angles `α_E` (rad), for the frozen-ratio fallback.
+    /// The last step's effective angles `α_E` (rad), for the frozen-ratio fallback (its
+    /// ratios held at `s(α_E)`, which is `s(G)` in a steady state; only a start).
     pub alpha_e: &'a [f64],
     pub tolerance: f64,
     pub max_iterations: u32,
@@ -52,7 +54,8 @@ pub(super) struct Iteration<'a> {
 }
 
 /// The step's equation `Γ = F(Γ)`: `Q = qa + B Γ`, `Γ_j = kf_j (g0_j + g1_j Q_j)`, with a
-/// polar times `s(e0_j + e1_j Q_j)`.
+/// polar times `s(g0_j + g1_j Q_j)`, the secant ratio at the section's own `G`
+/// ([`StaticLift`]).
 struct AffineStep<'a> {
     n: usize,
     qa: Vec<f64>,
@@ -60,8 +63,6 @@ struct AffineStep<'a> {
     kf: Vec<f64>,
     g0: Vec<f64>,
     g1: Vec<f64>,
-    e0: Vec<f64>,
-    e1: Vec<f64>,
     static_lift: Option<&'a [StaticLift]>,
 }
 
@@ -89,22 +90,14 @@ fn affine_step<'a>(samples: &StepSamples, sections: &StepSections<'a>) -> Affine
         let dtau = sec.speed[j] * sections.dt / sec.semichord[j];
         (g0[j], g1[j]) = sections.model.affine_circulation(&sections.fits[j], &sections.states[j], dtau);
     }
-    // With a polar, Γ_j is scaled by the polar's secant ratio s(α_E) at the effective
-    // angle α_E = e0 + e1 Q (`StaticLift`).
-    let mut e0 = vec![0.0; n];
-    let mut e1 = vec![0.0; n];
-    if sections.static_lift.is_some() {
-        for j in 0..n {
-            let dtau = sec.speed[j] * sections.dt / sec.semichord[j];
-            (e0[j], e1[j]) = sections.model.affine_effective_angle(&sections.fits[j], &sections.states[j], dtau);
-        }
-    }
-    AffineStep { n, qa, b, kf, g0, g1, e0, e1, static_lift: sections.static_lift }
+    // With a polar, Γ_j = kf_j G_j s(G_j), G_j = g0_j + g1_j Q_j: the polar's secant ratio at
+    // the circulation's own angle G (`StaticLift`).
+    AffineStep { n, qa, b, kf, g0, g1, static_lift: sections.static_lift }
 }
 
 impl AffineStep<'_> {
     /// Residual `r = F(Γ) − Γ` and, when asked, the Jacobian `J = I − diag(dF_j/dQ_j) B`
-    /// (`dF/dQ = K g1`, with a polar `K (g1 s + G s' e1)`); `frozen`: the secant ratios
+    /// (`dF/dQ = K g1`, with a polar `K g1 (s + G s')`); `frozen`: the secant ratios
     /// held at these values.
     fn residual(&self, gamma: &[f64], frozen: Option<&[f64]>, jac: Option<&mut [f64]>) -> Vec<f64> {
         let n = self.n;
@@ -122,10 +115,10 @@ impl AffineStep<'_> {
                     let g = g0[j] + g1[j] * q;
                     let (ratio, d_ratio) = match frozen {
                         Some(s) => (s[j], 0.0),
-                        None => sl[j].ratio(self.e0[j] + self.e1[j] * q),
+                        None => sl[j].ratio(g),
                     };
                     r[j] = kf[j] * g * ratio - gamma[j];
-                    slope[j] = kf[j] * (g1[j] * ratio + g * d_ratio * self.e1[j]);
+                    slope[j] = kf[j] * (g1[j] * ratio + g * d_ratio * g1[j]);
                 }
             }
         }

@@ -190,16 +190,26 @@ impl SectionModel {
 ///
 /// `s(α_E) = c_l,polar(α_E + α₀) / (a₀ α_E)`  (→ `c_l,polar'(α₀)/a₀` as `α_E → 0`),
 ///
-/// scales the linear section's circulatory lift and its bound circulation alike:
-/// `L_c = ρV²bβ a₀ α_E s(α_E) = ρV²bβ c_l,polar(α_E + α₀)`, `Γ = a₀βVb G s(α_E)`. So the
-/// lift is the static polar at the effective angle (stall follows the lagged angle: a fast
-/// pitch-up stalls later than a slow one, the delay of `C(k)`, no dynamic-stall vortex),
-/// and the circulation keeps the unsteady Kutta-Joukowski law's dynamics (`G` against
-/// `α_E`) in proportion to the lift the section still makes. In a steady state both give
-/// the static polar, `Γ = ½Vcβ c_l,polar(α)`, which is what a polar-based lifting line
-/// does; LL (`G = α_E = Q`) is exactly that at every step. A polar linear with the case's
-/// slope has `s ≡ 1` and the models are the linear ones to rounding. The non-circulatory
-/// (added-mass) lift stays linear.
+/// scales the linear section's circulatory lift, `L_c = ρV²bβ a₀ α_E s(α_E) =
+/// ρV²bβ c_l,polar(α_E + α₀)`, so the lift is the static polar at the effective angle (stall
+/// follows the lagged angle: a fast pitch-up stalls later than a slow one, the delay of
+/// `C(k)`, no dynamic-stall vortex). The bound circulation is scaled by the ratio at its
+/// **own** angle `G`: `Γ = a₀βVb G s(G) = Vbβ c_l,polar(G + α₀)`, the unsteady
+/// Kutta-Joukowski law's dynamics through the polar. In a steady state `G = α_E = Q` (to the
+/// fits' steady gains) and both give the static polar, `Γ = ½Vcβ c_l,polar(α)`, which is what
+/// a polar-based lifting line does; LL (`G = α_E = Q`) is exactly that at every step. A polar
+/// linear with the case's slope has `s ≡ 1` and the models are the linear ones to rounding.
+/// The non-circulatory (added-mass) lift stays linear.
+///
+/// Why `s(G)` and not `s(α_E)` for `Γ` (issue 26): `Γ = a₀βVb G s(α_E)` mixes two filters of
+/// `Q` (the Kutta-Joukowski states' `G`, Theodorsen's `α_E`); where the polar is flat (past a
+/// table's end, held) it is `Vbβ c_l,end G/α_E`, whose slope in the step's `Q` is not zero
+/// but `∝ g1 e0 − g0 e1`: a spurious feedback through the wake that the flat polar should not
+/// have. On the APC propellers' deep-stalled inner sections it set USLL's circulation in a
+/// spanwise and step-to-step sawtooth (thrust alternating by 4% every step, the 4.2x4's power
+/// at J 0.41 −88% of the measured where LL gives −17%, the 10x7 SF's static power up to 45%
+/// low). With `s(G)` the circulation on a flat polar is flat in `G` as the polar is, and
+/// USLL equals LL in those steady runs to 0.1% (README, *Propellers*).
 ///
 /// Why a ratio and not the additive deficit `Γ = a₀βVb G + Vbβ (c_l,polar − a₀ α_E)`
 /// (which gives the same lift): where the polar is flat (beyond its ends, where the end

@@ -160,7 +160,7 @@ impl<S: LiftingSystem> Solver<S> {
             self.gamma[j] = sec.lift_factor[j] * sec.speed[j] * sec.semichord[j] * g;
             self.alpha_e[j] = self.model.effective_angle(&state, qj);
             if let Some(sl) = static_lift {
-                self.gamma[j] *= sl[j].ratio(self.alpha_e[j]).0;
+                self.gamma[j] *= sl[j].ratio(g).0;
             }
         }
         lay_developed_wake(&mut self.wake, &self.pose.te, &self.gamma, &rigid, self.num.max_rows, self.num.dt);
