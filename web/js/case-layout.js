@@ -17,7 +17,7 @@ import { choicesOf, defaultOf, defaultText, fieldUnits, limitOf, limitText, mode
 export const KNOT_M_S = 1852 / 3600;
 
 /** The members of `rotor.airfoil` that give a polar (either one). */
-export const POLAR_PATHS = ["rotor.airfoil.polar_name", "rotor.airfoil.polar_alpha_deg_cl_cd"];
+export const POLAR_PATHS = ["rotor.airfoil.polar_name", "rotor.airfoil.polar_alpha_deg_cl_cd", "rotor.airfoil.polars_by_reynolds"];
 
 
 /** The layout of a `kind` case ("rotor" or "wing"), from the engine's catalog. */
