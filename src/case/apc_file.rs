@@ -51,23 +51,7 @@ const RATIO_SCALE: f64 = 1e9;
 pub const INCH_M: f64 = 0.0254;
 
 /// A file that could not be read as an APC geometry file.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct ApcFileError {
-    /// The line (1-based), 0 for the whole file.
-    pub line: usize,
-    /// What was wrong and what was expected.
-    pub message: String,
-}
-
-impl std::fmt::Display for ApcFileError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        if self.line == 0 {
-            write!(f, "{}", self.message)
-        } else {
-            write!(f, "line {}: {}", self.line, self.message)
-        }
-    }
-}
+pub type ApcFileError = super::polar_file::LineError;
 
 /// One station of the blade.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]

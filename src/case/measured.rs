@@ -30,23 +30,7 @@ pub const MAX_MEASURED_FILE_BYTES: usize = 1 << 20;
 pub const MAX_MEASURED_ROWS: usize = 10_000;
 
 /// A file that could not be read as measured data.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct MeasuredFileError {
-    /// The line (1-based), 0 for the whole file.
-    pub line: usize,
-    /// What was wrong and what was expected.
-    pub message: String,
-}
-
-impl std::fmt::Display for MeasuredFileError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        if self.line == 0 {
-            write!(f, "{}", self.message)
-        } else {
-            write!(f, "line {}: {}", self.line, self.message)
-        }
-    }
-}
+pub type MeasuredFileError = super::polar_file::LineError;
 
 /// Measured points, by the result's names.
 #[derive(Clone, Debug, PartialEq, Serialize)]

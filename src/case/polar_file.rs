@@ -27,16 +27,17 @@ pub const MAX_POLAR_FILE_BYTES: usize = 1 << 20;
 /// The most rows a polar may hold (the case's table limit).
 pub const MAX_POLAR_ROWS: usize = 1000;
 
-/// A file that could not be read as a polar.
+/// A text file that could not be read, and where: what every reader of the case's files
+/// returns (polar files, measured data, APC geometry files), shown as `line N: message`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct PolarFileError {
+pub struct LineError {
     /// The line (1-based), 0 for the whole file.
     pub line: usize,
     /// What was wrong and what was expected.
     pub message: String,
 }
 
-impl std::fmt::Display for PolarFileError {
+impl std::fmt::Display for LineError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         if self.line == 0 {
             write!(f, "{}", self.message)
@@ -45,6 +46,9 @@ impl std::fmt::Display for PolarFileError {
         }
     }
 }
+
+/// A file that could not be read as a polar.
+pub type PolarFileError = LineError;
 
 /// A polar read from a file.
 #[derive(Clone, Debug, PartialEq, Serialize)]
