@@ -215,6 +215,39 @@ pub struct RotorModelResult {
     /// Revolution-to-revolution change of the mean thrust at the end of the run (boxed, as
     /// `coefficients`).
     pub convergence: Box<Convergence>,
+    /// A trimmed run (`operation.trim`): what was reached and how; this entry is the run at
+    /// the trimmed control (absent for a run without a trim).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trim: Option<Box<TrimOutcome>>,
+}
+
+/// How a model's trim went (`driver::trim`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrimOutcome {
+    /// The case's target key (`thrust_n`, `ct`, `power_w`, `torque_nm`).
+    pub target: String,
+    /// The value asked for, in the target's unit.
+    pub value: f64,
+    /// The control moved (`collective_deg`, `rpm`).
+    pub by: String,
+    /// The control's trimmed value (deg or rpm; a collective in the case's convention,
+    /// `collective_deg` or `collective_075r_deg`): the value of this entry's run.
+    pub control: f64,
+    /// The target's value of this entry's run (the mean of its last revolution).
+    pub achieved: f64,
+    /// `(achieved − value)/|value|`.
+    pub residual: f64,
+    /// The relative tolerance it was held to.
+    pub tolerance: f64,
+    /// True when `|residual| ≤ tolerance`.
+    pub reached: bool,
+    /// Converged runs made (each one evaluation of the target).
+    pub iterations: u32,
+    /// Every run's `[control, achieved]`, in order.
+    pub history: Vec<[f64; 2]>,
+    /// Why the trim stopped short (out of reach, out of runs); absent when reached.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
 }
 
 /// Where another blade's tip vortex passes closest to a rotor's lifting line.

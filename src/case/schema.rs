@@ -259,6 +259,89 @@ pub struct Operation {
     /// (θ_0.75 = collective + twist(0.75 R)); give this or `collective_deg`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub collective_075r_deg: Option<f64>,
+    /// Trim every model to a target (thrust, `C_T`, power or torque) by collective or rpm
+    /// (`driver::trim`); absent: run at the collective and rpm given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trim: Option<Trim>,
+}
+
+/// A trim: the control `by` is set, per model, so that the mean of the last revolution of
+/// `target` is `value`, e.g. `{"target": "thrust_n", "value": 3254, "by": "collective_deg"}`.
+/// The case's own collective and rpm are where the search starts.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Trim {
+    /// What is held.
+    pub target: TrimTarget,
+    /// Its value, in the target's unit (N, -, W, N m).
+    pub value: f64,
+    /// What is moved.
+    pub by: TrimControl,
+    /// Reached when `|achieved − value| ≤ tolerance |value|` (relative; default
+    /// [`DEFAULT_TRIM_TOLERANCE`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+    /// Runs at most (each one converged run; default [`DEFAULT_TRIM_ITERATIONS`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_iterations: Option<u32>,
+}
+
+/// A trim's relative tolerance when the case gives none: 0.05%, half the 0.1% the runs'
+/// own convergence (`convergence_tolerance` 1e-3) moves the mean thrust by.
+pub const DEFAULT_TRIM_TOLERANCE: f64 = 5e-4;
+/// A trim's runs at most when the case gives none.
+pub const DEFAULT_TRIM_ITERATIONS: u32 = 8;
+
+/// What a trim holds: a mean of the last revolution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TrimTarget {
+    /// Thrust `T` (N).
+    ThrustN,
+    /// `C_T = T/(ρπR²(ΩR)²)` (rotorcraft convention).
+    Ct,
+    /// Power `P = QΩ` (W).
+    PowerW,
+    /// Torque `Q` (N m).
+    TorqueNm,
+}
+
+impl TrimTarget {
+    /// Every target, with its key and what it is (unit), in the order the page offers them.
+    pub const CHOICES: [(TrimTarget, &'static str, &'static str); 4] = [
+        (TrimTarget::ThrustN, "thrust_n", "thrust T (N)"),
+        (TrimTarget::Ct, "ct", "C_T = T/(ρπR²(ΩR)²)"),
+        (TrimTarget::PowerW, "power_w", "power P (W)"),
+        (TrimTarget::TorqueNm, "torque_nm", "torque Q (N m)"),
+    ];
+
+    /// The case's key of the target.
+    pub fn key(self) -> &'static str {
+        Self::CHOICES.iter().find(|c| c.0 == self).map_or("", |c| c.1)
+    }
+}
+
+/// What a trim moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TrimControl {
+    /// The collective (deg), as the case gives it (`collective_deg` or `collective_075r_deg`).
+    CollectiveDeg,
+    /// The rotor speed (rev/min).
+    Rpm,
+}
+
+impl TrimControl {
+    /// Every control, with its key and what it is (unit), in the order the page offers them.
+    pub const CHOICES: [(TrimControl, &'static str, &'static str); 2] = [
+        (TrimControl::CollectiveDeg, "collective_deg", "collective (deg)"),
+        (TrimControl::Rpm, "rpm", "rotor speed (rpm)"),
+    ];
+
+    /// The case's key of the control.
+    pub fn key(self) -> &'static str {
+        Self::CHOICES.iter().find(|c| c.0 == self).map_or("", |c| c.1)
+    }
 }
 
 /// One harmonic of collective pitch: `amplitude sin(per_rev Ω t + phase)`.

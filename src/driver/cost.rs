@@ -200,12 +200,32 @@ fn sum_over_steps(steps: usize, max_rows: usize, f: impl Fn(f64) -> f64) -> f64 
 
 /// The cost of running `model` on `case` (validated), at most: priced by the engine that
 /// runs it ([`Engine::of`]).
+///
+/// A trimmed case (`operation.trim`) makes up to `max_iterations` runs one after another
+/// (`driver::trim`): its steps, work and time are one run's times that many; its memory is
+/// one run's (each run is dropped before the next).
 pub fn estimate(case: &Case, model: Model) -> Result<CostEstimate, String> {
-    match Engine::of(model) {
-        Engine::LiftingLine(m) => Ok(estimate_lifting_line(case, m)),
-        Engine::BladeElementMomentum => Ok(estimate_bemt(case)),
-        Engine::Surface => estimate_uvlm(case),
+    let one = match Engine::of(model) {
+        Engine::LiftingLine(m) => estimate_lifting_line(case, m),
+        Engine::BladeElementMomentum => estimate_bemt(case),
+        Engine::Surface => estimate_uvlm(case)?,
+    };
+    let runs = super::trim::trim_iterations(case);
+    if runs == 1 {
+        return Ok(one);
     }
+    let k = runs as f64;
+    Ok(CostEstimate {
+        steps: one.steps * runs as u64,
+        kernel_builds: one.kernel_builds * runs as u64,
+        build_evaluations: one.build_evaluations * k,
+        multiply_adds: one.multiply_adds * k,
+        direct_evaluations: one.direct_evaluations * k,
+        lattice_nodes: one.lattice_nodes * k,
+        bemt_residuals: one.bemt_residuals * k,
+        seconds: one.seconds * k,
+        ..one
+    })
 }
 
 /// A case's sizes as the lifting lines' cost counts them.

@@ -13,6 +13,7 @@
 //! momentum inflow and the whole kept wake already on its helix, `Solver::start_steady`)
 //! or impulsively; a wing always starts impulsively.
 
+use super::continuation::Continuation;
 use super::setup;
 use super::stepper::Stepper;
 use crate::case::{Model, RotorCase, WingCase};
@@ -67,10 +68,13 @@ mod tests {
 }
 
 /// How a rotor run starts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub(crate) enum Start {
     /// From the blade-element state with the momentum inflow and a developed wake.
     Developed,
+    /// As [`Start::Developed`], its inflow and sections' angles shifted by what a
+    /// neighbouring converged run hands on ([`Continuation`]).
+    Continued(Continuation),
     /// Impulsively, the wake built from nothing (the seed's start; a free wake's).
     Impulsive,
 }
@@ -95,7 +99,11 @@ fn rotor_engine(
     st: &setup::RotorStepping,
     start: Start,
 ) -> Result<Box<dyn Stepper>, String> {
-    let developed = start == Start::Developed;
+    let developed = start != Start::Impulsive;
+    let continued = match &start {
+        Start::Continued(c) => c.start(&rotor),
+        _ => None,
+    };
     let section_model = match Engine::of(model) {
         Engine::BladeElementMomentum => {
             // The same stepping, each step solved on its own (quasi-steady).
@@ -106,10 +114,16 @@ fn rotor_engine(
     };
     let merging = if section_model.is_some() { st.merging } else { Merging::NONE };
     let num = setup::numerics(&case.solver, st.dt, st.wake_rows, merging, &rotor.sections().semichord);
-    let wake = setup::rotor_wake(case, &rotor, st.steps_per_rev);
+    let (wake, q0) = match continued {
+        Some((inflow, q)) => (setup::rotor_wake_at(case, &rotor, st.steps_per_rev, inflow), q),
+        None => {
+            let wake = setup::rotor_wake(case, &rotor, st.steps_per_rev);
+            // The blade-element downwash with the momentum inflow (the lifting lines' start).
+            let q0 = rotor.blade_element_q(wake.inflow());
+            (wake, q0)
+        }
+    };
     let rho = rotor.rho;
-    // The blade-element downwash with the momentum inflow (the lifting lines' start).
-    let q0 = rotor.blade_element_q(wake.inflow());
     let Some(section_model) = section_model else {
         let sec = rotor.sections();
         let g0: Vec<f64> =

@@ -7,15 +7,19 @@
 //! * [`run_case`]: every model of a case, one thread each, into a result file;
 //! * [`cost`]: what a case will cost (time, memory) before it runs;
 //! * [`coefficients`]: a rotor result's coefficients (both conventions);
-//! * [`sweep`]: a sweep's points, each run as a single run of its case.
+//! * [`sweep`]: a sweep's points, each run as a single run of its case, in chains;
+//! * [`trim`]: a run trimmed to a target by collective or rpm;
+//! * [`continuation`]: a run started from a neighbouring converged run's state.
 
 pub mod coefficients;
+pub mod continuation;
 pub mod cost;
 pub mod engine;
 pub mod setup;
 mod simulation;
 mod stepper;
 pub mod sweep;
+pub mod trim;
 
 pub use engine::Engine;
 pub use simulation::{Simulation, MAX_WINDOW_REVOLUTIONS};
@@ -25,6 +29,7 @@ use crate::case::validate::{parse_case, validate, CaseError};
 use crate::case::{Case, SCHEMA_VERSION};
 use crate::solver::SolverError;
 use std::collections::BTreeMap;
+use trim::TrimmedRun;
 
 /// Reads a case the way every edge does (CLI, page, share link): [`parse_case`] (schema
 /// and ranges), then the cost model's combined limits ([`cost::check_limits`]). An
@@ -41,26 +46,51 @@ pub fn check_case(case: &Case) -> Result<(), Vec<CaseError>> {
     cost::check_limits(case).map(|_| ())
 }
 
-/// Runs every model of `case`; returns the result file and the first error, if a model
-/// stopped early (its histories hold what was computed). Natively, one thread per model:
-/// the models are independent, so the numbers do not depend on it.
+/// Runs every model of `case` (each trimmed when the case asks: [`trim::TrimmedRun`]);
+/// returns the result file and the first error, if a model stopped early (its histories
+/// hold what was computed; a trim out of reach: its nearest run, and the refusal).
+/// Natively, one thread per model: the models are independent, so the numbers do not
+/// depend on it.
 pub fn run_case(case: &Case) -> Result<(RunResult, Option<SolverError>), String> {
-    run_models(case, |s| (s.run().err(), ())).map(|(r, e, _)| (r, e))
+    run_models(case, |m| TrimmedRun::new(case, m), |s| (s.run().err(), ())).map(|(r, e, _)| (r, e))
+}
+
+/// What a model's converged run hands to the same model's run at the next point of a
+/// chain (a sweep's): its state and, trimmed, its trimmed control.
+pub type HandOn = (Option<continuation::Continuation>, Option<trim::TrimSeed>);
+
+/// [`run_case`] with every model started from what the same model's run at the previous
+/// point of a chain handed on (`from`, by model; a model not in it starts cold); returns
+/// also what each model hands on to the next point.
+pub fn run_case_continued(case: &Case, from: &BTreeMap<crate::case::Model, HandOn>) -> Result<RunWith<HandOn>, String> {
+    run_models(
+        case,
+        |m| match from.get(&m) {
+            Some((c, seed)) => TrimmedRun::continued(case, m, c.as_ref(), *seed),
+            None => TrimmedRun::new(case, m),
+        },
+        |s| {
+            let e = s.run().err();
+            (e, s.hand_on())
+        },
+    )
 }
 
 /// A run's result file, its first error, and per model what its observer returned.
 pub type RunWith<T> = (RunResult, Option<SolverError>, Vec<(crate::case::Model, T)>);
 
-/// Runs every model of `case` with `each` (one thread per model natively) into a result
-/// file; returns it, the first error and what `each` returned per model.
+/// Runs every model of `case`, each built by `build` and run by `each` (one thread per
+/// model natively), into a result file; returns it, the first error and what `each`
+/// returned per model.
 fn run_models<T: Send>(
     case: &Case,
-    each: impl Fn(&mut Simulation) -> (Option<SolverError>, T) + Sync,
+    build: impl Fn(crate::case::Model) -> Result<TrimmedRun, String>,
+    each: impl Fn(&mut TrimmedRun) -> (Option<SolverError>, T) + Sync,
 ) -> Result<RunWith<T>, String> {
     let start = std::time::Instant::now();
     let mut sims = Vec::new();
     for &m in &case.solver().models {
-        sims.push(Simulation::new(case, m)?);
+        sims.push(build(m)?);
     }
     let each = &each;
     let outs: Vec<(Option<SolverError>, T)> = std::thread::scope(|scope| {
@@ -74,7 +104,7 @@ fn run_models<T: Send>(
     for s in &sims {
         models.insert(s.model().key().to_string(), s.result());
         stats.steps = stats.steps.max(s.steps_done() as u64);
-        stats.wake_segments = stats.wake_segments.max(s.wake_segment_count() as u64);
+        stats.wake_segments = stats.wake_segments.max(s.simulation().wake_segment_count() as u64);
     }
     let error = errors.into_iter().zip(&sims).find_map(|(e, s)| e.map(|e| (s.model(), e)));
     let result = RunResult {
@@ -93,34 +123,38 @@ fn run_models<T: Send>(
 /// do not exist at every step of that revolution are left out; empty for BEMT and
 /// wings). A free wake from rest in hover is chaotic: the average is what can be compared.
 pub fn run_case_tip_vortex(case: &Case) -> Result<RunWith<Vec<[f64; 3]>>, String> {
-    run_models(case, |sim| {
-        let spr = sim.steps_per_rev().max(1);
-        let mut last: std::collections::VecDeque<Vec<[f64; 3]>> = std::collections::VecDeque::new();
-        let mut error = None;
-        while !sim.done() {
-            if let Err(e) = sim.advance(1) {
-                error = Some(e);
-                break;
-            }
-            let Some(tv) = sim.tip_vortex() else { break };
-            last.push_back(tv);
-            if last.len() > spr {
-                last.pop_front();
-            }
-        }
-        let rows = last.iter().map(Vec::len).min().unwrap_or(0);
-        let n = last.len().max(1) as f64;
-        let mean = (0..rows)
-            .map(|i| {
-                let mut m = [0.0; 3];
-                for tv in &last {
-                    for (a, b) in m.iter_mut().zip(tv[i]) {
-                        *a += b / n;
-                    }
+    run_models(
+        case,
+        |m| TrimmedRun::new(case, m),
+        |run| {
+            let spr = run.simulation().steps_per_rev().max(1);
+            let mut last: std::collections::VecDeque<Vec<[f64; 3]>> = std::collections::VecDeque::new();
+            let mut error = None;
+            while !run.done() {
+                if let Err(e) = run.advance(1) {
+                    error = Some(e);
+                    break;
                 }
-                m
-            })
-            .collect();
-        (error, mean)
-    })
+                let Some(tv) = run.simulation().tip_vortex() else { break };
+                last.push_back(tv);
+                if last.len() > spr {
+                    last.pop_front();
+                }
+            }
+            let rows = last.iter().map(Vec::len).min().unwrap_or(0);
+            let n = last.len().max(1) as f64;
+            let mean = (0..rows)
+                .map(|i| {
+                    let mut m = [0.0; 3];
+                    for tv in &last {
+                        for (a, b) in m.iter_mut().zip(tv[i]) {
+                            *a += b / n;
+                        }
+                    }
+                    m
+                })
+                .collect();
+            (error, mean)
+        },
+    )
 }

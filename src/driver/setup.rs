@@ -277,8 +277,13 @@ pub fn airfoil(a: &crate::case::Airfoil) -> Result<crate::section::airfoil::Airf
 /// where it names none) or the free wake, both tracking the momentum inflow of the last
 /// revolution's thrust.
 pub fn rotor_wake(case: &RotorCase, rotor: &Rotor, steps_per_rev: usize) -> Box<dyn WakeModel> {
-    let momentum =
-        MomentumInflow::new(rotor.rho, rotor.disk_area(), rotor.axial_speed, steps_per_rev, rotor.initial_inflow());
+    rotor_wake_at(case, rotor, steps_per_rev, rotor.initial_inflow())
+}
+
+/// [`rotor_wake`] with its momentum inflow started at `inflow` (m/s) instead of the
+/// blade-element estimate (a continuation from a neighbouring converged run).
+pub fn rotor_wake_at(case: &RotorCase, rotor: &Rotor, steps_per_rev: usize, inflow: f64) -> Box<dyn WakeModel> {
+    let momentum = MomentumInflow::new(rotor.rho, rotor.disk_area(), rotor.axial_speed, steps_per_rev, inflow);
     match case.solver.wake {
         WakeKind::Prescribed => {
             let name = case.solver.prescribed_wake.as_ref().map_or(DEFAULT_ROTOR_WAKE_SHAPE, |s| s.name());

@@ -129,6 +129,11 @@ pub const SPEED_OF_SOUND_M_S: Interval = Interval::open_closed(100.0, 500.0, "m/
 /// Collective pitch at the zero-twist station (deg): negative for windmilling, 55° for
 /// a proprotor in cruise (seed Table 2), 80° for a feathering propeller.
 pub const COLLECTIVE_DEG: Interval = Interval::closed(-30.0, 80.0, "deg");
+/// A trim's relative tolerance: finer than 1e-6 is below what a converged run's mean holds
+/// (its own convergence moves it by `convergence_tolerance`), coarser than 10% is no trim.
+pub const TRIM_TOLERANCE: Interval = Interval::closed(1e-6, 0.1, "");
+/// A trim's runs: at least the start and one step; 30 converged runs is hours on a big case.
+pub const TRIM_ITERATIONS: IntRange = IntRange { lo: 2, hi: 30 };
 /// The tip Mach number must stay below this when `compressibility` is on (the
 /// Prandtl-Glauert factor `1/√(1−M²)` diverges at 1 and is wrong well before).
 pub const MAX_TIP_MACH: f64 = 0.95;

@@ -404,6 +404,25 @@ impl Checker {
                 "missing: give collective_deg (at the zero-twist station) or collective_075r_deg (at 0.75 R)",
             ),
         }
+        if let Some(t) = &o.trim {
+            if self.finite("operation.trim.value", t.value) && t.value == 0.0 {
+                self.err(
+                    "operation.trim.value",
+                    "0",
+                    format!(
+                        "a trim's tolerance is relative to its target: give a nonzero {} (a rotor at no thrust: \
+                         sweep the collective instead)",
+                        t.target.key()
+                    ),
+                );
+            }
+            if let Some(tol) = t.tolerance {
+                self.real("operation.trim.tolerance", tol, TRIM_TOLERANCE);
+            }
+            if let Some(n) = t.max_iterations {
+                self.int("operation.trim.max_iterations", n, TRIM_ITERATIONS);
+            }
+        }
         if compressibility && rpm_ok && v_ok && a_ok && radius_ok {
             let omega_r = o.rpm * std::f64::consts::PI / 30.0 * r.radius_m;
             let mach = libm::sqrt(omega_r * omega_r + o.axial_speed_m_s * o.axial_speed_m_s) / o.speed_of_sound_m_s;

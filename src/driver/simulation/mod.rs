@@ -6,11 +6,12 @@
 mod results;
 mod revolutions;
 
+use super::continuation::Continuation;
 use super::engine::{self, Start};
 use super::setup;
 use super::stepper::{Stepper, System};
 use crate::case::result::{ModelResult, VortexPass};
-use crate::case::{Case, Model, RotorCase, WingCase, DEFAULT_CONVERGENCE_TOLERANCE};
+use crate::case::{Case, Model, RotorCase, WakeKind, WingCase, DEFAULT_CONVERGENCE_TOLERANCE};
 use crate::rotor::Rotor;
 use crate::solver::{Influence, SolverError};
 use crate::wake::lattice::trailed_strength;
@@ -68,6 +69,18 @@ impl Simulation {
         match case {
             Case::Rotor(c) => Self::rotor(c, model, Start::Impulsive),
             Case::Wing(c) => Self::wing(c, model),
+        }
+    }
+
+    /// [`Self::new`] for a rotor on a prescribed wake, its developed start shifted by what
+    /// a neighbouring converged run hands on (`driver::continuation`); any other case (a
+    /// free wake, a wing) starts as in [`Self::new`].
+    pub fn continued(case: &Case, model: Model, from: &Continuation) -> Result<Self, String> {
+        match case {
+            Case::Rotor(c) if c.solver.wake == WakeKind::Prescribed => {
+                Self::rotor(c, model, Start::Continued(from.clone()))
+            }
+            _ => Self::new(case, model),
         }
     }
 

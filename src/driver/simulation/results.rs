@@ -83,6 +83,7 @@ pub(super) fn rotor(sim: &Simulation, sys: &Rotor) -> RotorModelResult {
             converged: sim.converged_or_default(),
             window_revolutions: sim.window_revolutions() as u32,
         }),
+        trim: None,
     }
 }
 
