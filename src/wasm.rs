@@ -9,7 +9,7 @@
 use crate::case::presets;
 use crate::case::Model;
 use crate::driver::accept_case;
-use crate::driver::Simulation as EngineSimulation;
+use crate::driver::trim::TrimmedRun;
 use wasm_bindgen::prelude::*;
 
 /// Starts the pool of Web Workers of the threaded engine (`await initThreadPool(n)` in
@@ -150,10 +150,28 @@ pub fn shipped_polars_json() -> String {
     serde_json::Value::Array(list).to_string()
 }
 
-/// One model's run of a case, stepped from JavaScript (a worker calls `advance` in chunks
-/// and posts progress between them).
+/// The chains a sweep of `points` points is split into (`driver::sweep::chains`, the
+/// chains `ullt sweep` runs): `[start0, end0, start1, end1, ...]`, point indices, ends
+/// excluded.
 #[wasm_bindgen]
-pub struct Simulation(EngineSimulation);
+pub fn sweep_chains(points: u32) -> Vec<u32> {
+    crate::driver::sweep::chains(points as usize).into_iter().flat_map(|r| [r.start as u32, r.end as u32]).collect()
+}
+
+/// The default range of a sweep of `parameter` on a case (`driver::sweep::default_range`),
+/// `START:STOP:STEP`; throws when there is none.
+#[wasm_bindgen]
+pub fn sweep_default_range(case_json: &str, parameter: &str) -> Result<String, JsError> {
+    let case = accept_case(case_json)
+        .map_err(|e| JsError::new(&e.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; ")))?;
+    let p = crate::case::sweep::Parameter::parse(parameter).map_err(|e| JsError::new(&e))?;
+    crate::driver::sweep::default_range(&case, &p).ok_or_else(|| JsError::new("no default range for this input"))
+}
+
+/// One model's run of a case (trimmed when the case asks: `driver::trim`), stepped from
+/// JavaScript (a worker calls `advance` in chunks and posts progress between them).
+#[wasm_bindgen]
+pub struct Simulation(TrimmedRun);
 
 #[wasm_bindgen]
 impl Simulation {
@@ -166,7 +184,23 @@ impl Simulation {
         let model = Model::from_key(model).ok_or_else(|| {
             JsError::new(&format!("unknown model '{model}' (one of {})", Model::ALL.map(Model::key).join(", ")))
         })?;
-        EngineSimulation::new(&case, model).map(Simulation).map_err(|e| JsError::new(&e))
+        TrimmedRun::new(&case, model).map(Simulation).map_err(|e| JsError::new(&e))
+    }
+
+    /// [`Self::new`], started from what `previous` (the same model's run at the sweep
+    /// point before, finished) hands on (`driver::continuation`, `driver::trim`): the run
+    /// `ullt sweep` makes at that point of its chain.
+    pub fn continued(case_json: &str, model: &str, previous: &Simulation) -> Result<Simulation, JsError> {
+        let case = accept_case(case_json)
+            .map_err(|e| JsError::new(&e.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; ")))?;
+        let model = Model::from_key(model).ok_or_else(|| JsError::new(&format!("unknown model '{model}'")))?;
+        let (from, seed) = previous.0.hand_on();
+        TrimmedRun::continued(&case, model, from.as_ref(), seed).map(Simulation).map_err(|e| JsError::new(&e))
+    }
+
+    /// A trim's runs finished so far (0 without a trim).
+    pub fn trim_iterations(&self) -> u32 {
+        self.0.iterations() as u32
     }
 
     /// Steps the run will take: a JavaScript number, exact to 2^53 (an accepted case
@@ -177,7 +211,7 @@ impl Simulation {
 
     /// Rotor: steps per revolution (0 for a wing).
     pub fn steps_per_rev(&self) -> u32 {
-        self.0.steps_per_rev() as u32
+        self.0.simulation().steps_per_rev() as u32
     }
 
     /// Steps taken.
@@ -198,7 +232,7 @@ impl Simulation {
 
     /// The histories so far, JSON.
     pub fn history_json(&self) -> String {
-        self.0.history_json().to_string()
+        self.0.simulation().history_json().to_string()
     }
 
     /// This model's entry of the result file, JSON.
@@ -209,16 +243,16 @@ impl Simulation {
     /// Wake and bound filaments, all blades, the far wake merged as the blades see it:
     /// `[ax, ay, az, bx, by, bz]*` (m).
     pub fn wake_segments(&self) -> Vec<f32> {
-        self.0.wake_segments().0
+        self.0.simulation().wake_segments().0
     }
 
     /// Circulation of each filament of [`Self::wake_segments`] (m²/s).
     pub fn wake_circulation(&self) -> Vec<f32> {
-        self.0.wake_segments().1
+        self.0.simulation().wake_segments().1
     }
 
     /// Blade outlines as line segments `[ax, ay, az, bx, by, bz]*` (m).
     pub fn blade_outline(&self) -> Vec<f32> {
-        self.0.blade_outline()
+        self.0.simulation().blade_outline()
     }
 }

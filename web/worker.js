@@ -22,6 +22,17 @@
 //       (segments, circulation, outline), transferred, not copied
 //   { type: "error", model, message, stepsDone, resultJson }  resultJson: the histories so
 //       far (null when the run never started)
+//
+// A trimmed case (operation.trim) is one Simulation too: the engine makes the trim's runs
+// one after another inside it (driver::trim), so stepsDone counts all of them against
+// totalSteps (the trim's runs at most) and the histories are the run going on.
+//
+// A sweep chain ({ type: "chain", caseJsons, model }: neighbouring points of a sweep, the
+// chain `ullt sweep` runs, driver::sweep::chains) runs its points one after another, each
+// started from the point before (`Simulation.continued`), and posts per point
+//   { type: "point", k, model, resultJson }  or  { type: "point-error", k, model, message, resultJson }
+//   { type: "progress", k, model, stepsDone, totalSteps }  (no histories)
+// and { type: "chain-done", model } at the end.
 
 /** The engine for this run (see the header), initialised; its tree code's threads set. */
 async function loadEngine(msg) {
@@ -44,8 +55,44 @@ async function loadEngine(msg) {
 /** Milliseconds of computing between two progress messages. */
 const POST_EVERY_MS = 80;
 
+/** A sweep chain (see the header): its points in order, each continued from the one before. */
+async function runChain(msg) {
+  const { model } = msg;
+  const engine = await loadEngine(msg);
+  let prev = null;
+  try {
+    for (let k = 0; k < msg.caseJsons.length; k++) {
+      let sim = null;
+      try {
+        sim = prev ? engine.Simulation.continued(msg.caseJsons[k], model, prev) : new engine.Simulation(msg.caseJsons[k], model);
+        const totalSteps = sim.total_steps();
+        let chunk = 1;
+        while (!sim.done()) {
+          const c0 = performance.now();
+          const stepsDone = sim.advance(chunk);
+          const perStep = (performance.now() - c0) / Math.max(1, chunk);
+          chunk = Math.max(1, Math.min(10_000, Math.round(POST_EVERY_MS / Math.max(perStep, 1e-3))));
+          self.postMessage({ type: "progress", k, model, stepsDone, totalSteps });
+        }
+        self.postMessage({ type: "point", k, model, resultJson: sim.result_json() });
+      } catch (e) {
+        let resultJson = null;
+        try { resultJson = sim?.result_json() ?? null; } catch { /* nothing to hand back */ }
+        self.postMessage({ type: "point-error", k, model, message: String(e?.message ?? e), resultJson });
+      }
+      // The next point starts from this one, as `ullt sweep` does (also after an error).
+      try { prev?.free(); } catch { /* already gone */ }
+      prev = sim;
+    }
+  } finally {
+    try { prev?.free(); } catch { /* already gone */ }
+  }
+  self.postMessage({ type: "chain-done", model });
+}
+
 self.onmessage = async (ev) => {
   const msg = ev.data;
+  if (msg?.type === "chain") return runChain(msg);
   if (msg?.type !== "run") return;
   const { model } = msg;
   let sim = null;
@@ -73,6 +120,8 @@ self.onmessage = async (ev) => {
       // A free wake's chunks end at revolution boundaries, so that every revolution's wake is sent.
       if (wakeEvery) chunk = Math.min(chunk, wakeEvery - (stepsDone % wakeEvery));
       const h = JSON.parse(sim.history_json());
+      // A trim's next run starts its histories afresh: send them from their start.
+      if ((h[fields[0]] ?? []).length < posted) posted = 0;
       const hist = { from: posted };
       for (const f of fields) hist[f] = (h[f] ?? []).slice(posted);
       posted = (h[fields[0]] ?? []).length;

@@ -194,6 +194,8 @@ pub fn catalog() -> Catalog {
             ("solver.core_model", choices_of(&CoreModel::CHOICES)),
             ("solver.probe_spacing", choices_of(&ProbeSpacingSpec::CHOICES)),
             ("wing.planform", choices_of(&Planform::CHOICES)),
+            ("operation.trim.target", choices_of(&TrimTarget::CHOICES.map(|(t, _, label)| (t, label)))),
+            ("operation.trim.by", choices_of(&TrimControl::CHOICES.map(|(c, _, label)| (c, label)))),
         ]),
         wake_shapes: crate::wake::model::rotor_wake_shape_texts()
             .map(|(name, label, description)| WakeShapeEntry { name, label, description })
@@ -367,6 +369,7 @@ fn rotor_limits() -> BTreeMap<String, Limit> {
         real("operation.speed_of_sound_m_s", SPEED_OF_SOUND_M_S),
         real("operation.collective_deg", COLLECTIVE_DEG),
         real("operation.collective_075r_deg", COLLECTIVE_DEG),
+        real("operation.trim.tolerance", TRIM_TOLERANCE),
         real("motion.pitch[].amplitude_deg", PITCH_AMPLITUDE_DEG),
         real("motion.pitch[].per_rev", PER_REV),
         scaled("motion.flap[].tip_amplitude_m", Interval::closed(0.0, FLAP_TIP_FRACTION_OF_RADIUS, "m"), R),

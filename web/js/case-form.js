@@ -32,6 +32,15 @@ export { displayNumber, errorText, fieldMessage, normalizePath, parseNumber } fr
 
 // ---------- the form ----------
 
+/** deletePath, and the object that held the field when it is left empty (an option's
+ * block such as `operation.trim`: absent, not `{}`, when its option is not chosen). */
+function deleteWithEmptyParent(obj, path) {
+  deletePath(obj, path);
+  const parent = path.split(".").slice(0, -1).join(".");
+  const p = parent ? getPath(obj, parent) : undefined;
+  if (p && typeof p === "object" && !Array.isArray(p) && Object.keys(p).length === 0) deletePath(obj, parent);
+}
+
 export class CaseForm {
   /**
    * @param {HTMLFormElement} form the form element to fill
@@ -84,7 +93,7 @@ export class CaseForm {
       for (const o of ch.options) {
         for (const it of o.items) {
           if (o.id === ch.selected) active.add(it.path);
-          else deletePath(c, it.path);
+          else deleteWithEmptyParent(c, it.path);
         }
       }
     }

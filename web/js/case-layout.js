@@ -214,6 +214,19 @@ class Layout {
           },
           this.num("operation.air_density_kg_m3", "Air density", "kg/m³"),
           this.num("operation.speed_of_sound_m_s", "Speed of sound", "m/s"),
+          {
+            kind: "choice", name: "trim", label: "Trim", absent: "none",
+            options: [
+              { id: "none", label: "none (run at the collective and rpm given)", items: [] },
+              {
+                id: "target", label: "to a target (src/driver/trim.rs)", items: [
+                  { kind: "select", path: "operation.trim.target", label: "Hold", options: choicesOf("operation.trim.target") },
+                  this.num("operation.trim.value", "Target value", null, { hint: "in the held quantity's unit: N, W, N m (C_T: none)" }),
+                  { kind: "select", path: "operation.trim.by", label: "By", options: choicesOf("operation.trim.by"), hint: "the case's collective or rpm is where the search starts" },
+                ],
+              },
+            ],
+          },
         ],
       },
       this.motion([["pitch", "Pitch harmonics θ₁ sin(nΩt + φ)", ["amplitude_deg", "amplitude (deg)"]], ["flap", "Flap harmonics h_tip sin(nΩt + φ)", ["tip_amplitude_m", "tip amplitude (m)"]]], ["per_rev", "frequency (/rev)"]),

@@ -56,7 +56,9 @@ export function progressText(caseObj, s, elapsedMs) {
   const parts = [];
   if (caseObj.kind === "rotor") {
     const stepsPerRev = 360 / caseObj.solver.azimuth_step_deg;
-    parts.push(`rev ${(s.stepsDone / stepsPerRev).toFixed(1)}/${caseObj.solver.revolutions}`);
+    // A trimmed run counts the revolutions of all its runs against its runs at most.
+    const cap = caseObj.operation?.trim && s.totalSteps ? Math.round(s.totalSteps / stepsPerRev) : caseObj.solver.revolutions;
+    parts.push(`rev ${(s.stepsDone / stepsPerRev).toFixed(1)}/${cap}`);
   }
   parts.push(`step ${s.stepsDone}/${s.totalSteps}`);
   if (s.threads > 1) parts.push(`${s.threads} threads`);
@@ -67,6 +69,17 @@ export function progressText(caseObj, s, elapsedMs) {
     parts.push(`${bound}${fmtEta(Math.max(1, s.leftS))} left`);
   }
   return parts.join(" · ");
+}
+
+/**
+ * A trimmed run's outcome for people (the result's `trim`, driver::trim): the trimmed
+ * control, what it gave, the residual and the runs; "" without a trim.
+ */
+export function trimText(t) {
+  if (!t) return "";
+  const unit = t.by === "rpm" ? " rpm" : " deg";
+  const pct = (100 * t.residual).toFixed(3);
+  return `trimmed ${t.by} = ${Number(t.control.toPrecision(6))}${unit}: ${t.target} ${Number(t.achieved.toPrecision(6))} (residual ${t.residual >= 0 ? "+" : ""}${pct}%, ${t.iterations} runs)`;
 }
 
 /** The steps of one revolution of a rotor case (0 for a wing). */
@@ -232,9 +245,9 @@ export class RunController {
         s.state = "done";
         s.progress = 1;
         s.elapsedMs = msg.elapsedMs;
-        s.text = progressText(entry.caseObj, s, msg.elapsedMs);
-        this.hooks.onStatus?.(run, key, s);
         run.results[key] = JSON.parse(msg.resultJson);
+        s.text = [progressText(entry.caseObj, s, msg.elapsedMs), trimText(run.results[key].trim)].filter(Boolean).join(" · ");
+        this.hooks.onStatus?.(run, key, s);
         run.wakes[key] = msg.wake;
         run.workers[key].terminate();
         this.#maybeFinish(run);

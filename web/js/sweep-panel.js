@@ -16,17 +16,17 @@ import { encodeCaseHash } from "./share.js";
 import { download, safeName } from "./export.js";
 import { SWEEP_QUANTITIES, SweepRunner, defaultPlots, notConverged, quantity, sweepCsv, sweepEstimate, sweepHashPart, sweepModels, sweepParameters } from "./sweep.js";
 
-/** Start, stop and step a parameter's range opens with, from the case's value. */
-function defaultRange(parameter, caseObj) {
-  const op = caseObj.operation ?? {};
-  switch (parameter) {
-    case "collective_deg": case "collective_075r_deg": return ["0", "12", "1"];
-    case "rpm": return [String(Math.round(op.rpm * 0.6)), String(Math.round(op.rpm)), String(Math.max(1, Math.round(op.rpm * 0.1)))];
-    case "axial_speed_m_s": return ["0", String(Math.max(10, Math.round(op.axial_speed_m_s * 1.2))), String(Math.max(1, Math.round(op.axial_speed_m_s * 0.1)) || 1)];
-    case "j": return ["0.5", "3", "0.25"];
-    case "pitch[0].amplitude_deg": return ["0.5", "3", "0.5"];
-    case "flap[0].tip_amplitude_m": return ["0.01", "0.05", "0.01"];
-    default: return ["1", "6", "1"]; // per_rev
+/**
+ * Start, stop and step a parameter's range opens with: the engine's default range for the
+ * case (`sweep_default_range`, driver::sweep::default_range: J past the windmill point for
+ * a propeller, 0-12 deg of collective in hover), or 0:1:0.1 where it has none (a case the
+ * engine does not accept yet).
+ */
+function defaultRange(engine, parameter, caseObj) {
+  try {
+    return engine.sweep_default_range(JSON.stringify(caseObj), parameter).split(":");
+  } catch {
+    return ["0", "1", "0.1"];
   }
 }
 
@@ -125,7 +125,7 @@ export class SweepPanel {
 
   #resetRange(caseObj = this.state.form?.readCase().caseObj) {
     const p = $("#sweep-param").value;
-    const [a, b, h] = defaultRange(p, caseObj ?? {});
+    const [a, b, h] = defaultRange(this.runner?.engine, p, caseObj ?? {});
     $("#sweep-start").value = a;
     $("#sweep-stop").value = b;
     $("#sweep-step").value = h;

@@ -1,5 +1,7 @@
 // Sweeps on the page, no DOM: the points of a sweep (their cases from the engine's
-// `sweep_point_case`, the very cases `ullt sweep` runs), each point and model one run of
+// `sweep_point_case`, the very cases `ullt sweep` runs), split into the engine's chains
+// (`sweep_chains`: neighbouring points, each started from the point before, the chains
+// `ullt sweep` runs, so the numbers are its numbers to the bit); each chain and model one
 // worker.js, a few at a time, with progress and time left from the cost model; the rows of
 // the table as they arrive; the CSV and the share-link part of a sweep.
 //
@@ -52,16 +54,17 @@ export function quantity(row, id) {
 }
 
 /**
- * A planned sweep's cost on this page, in the form cost-gate.js reads a run's: its jobs'
+ * A planned sweep's cost on this page, in the form cost-gate.js reads a run's: its chains'
  * cost-model seconds run `sweepConcurrency()` at a time (the page's slowdown on each), the
  * memory of that many of the dearest at once; `bounded` when the points may stop at
  * convergence.
  * @returns {{pageSeconds: number, nativeSeconds: number, memoryBytes: number, bounded: boolean, runs: number, points: number}}
  */
 export function sweepEstimate(planned, caseObj) {
-  const lanes = Math.max(1, Math.min(sweepConcurrency(), planned.jobs.length));
+  // The workers run the engine's chains (each chain's points one after another).
+  const lanes = Math.max(1, Math.min(sweepConcurrency(), (planned.chains ?? planned.jobs).length));
   const slowdown = catalog().costs.page_slowdown;
-  const longest = Math.max(0, ...planned.jobs.map((j) => j.seconds));
+  const longest = Math.max(0, ...(planned.chains ? planned.chains.map((c) => c.points.reduce((a, j) => a + j.seconds, 0)) : planned.jobs.map((j) => j.seconds)));
   const memory = Math.max(0, ...planned.jobs.map((j) => j.memoryBytes ?? 0));
   return {
     pageSeconds: slowdown * Math.max(longest, planned.seconds / lanes),
@@ -154,14 +157,20 @@ export class SweepRunner {
       const est = JSON.parse(this.engine.estimate_json(caseJson));
       for (const model of spec.models) jobs.push({ index, value, model, caseJson, seconds: est.models[model]?.seconds ?? 0, memoryBytes: est.models[model]?.memory_bytes ?? 0, frac: 0 });
     });
-    return { values, jobs, seconds: jobs.reduce((a, j) => a + j.seconds, 0) };
+    // The engine's chains, one worker per chain and model: { model, points: [job, ...] }.
+    const bounds = Array.from(this.engine.sweep_chains(values.length));
+    const chains = [];
+    for (let c = 0; c < bounds.length; c += 2) {
+      for (const model of spec.models) chains.push({ model, points: jobs.filter((j) => j.model === model && j.index >= bounds[c] && j.index < bounds[c + 1]) });
+    }
+    return { values, jobs, chains, seconds: jobs.reduce((a, j) => a + j.seconds, 0) };
   }
 
   /** Starts a sweep; `planned`: what `plan` returned for it (planned here when absent). */
   start(caseObj, spec, planned = this.plan(caseObj, spec)) {
-    const { values, jobs, seconds } = planned;
+    const { values, jobs, chains, seconds } = planned;
     const sweep = {
-      spec: { ...spec }, caseObj, values, jobs, seconds, estimate: sweepEstimate(planned, caseObj), rows: [], errors: [],
+      spec: { ...spec }, caseObj, values, jobs, chains, seconds, estimate: sweepEstimate(planned, caseObj), rows: [], errors: [],
       active: true, t0: performance.now(), doneSeconds: 0, next: 0, running: new Map(), finished: 0,
     };
     this.sweep = sweep;
@@ -193,15 +202,17 @@ export class SweepRunner {
     return { frac, left, finished: s.finished, running: s.running.size, total: s.jobs.length };
   }
 
+  /** Starts the next chain's worker: its points one after another (worker.js, "chain"). */
   #launch(s) {
-    if (!s.active || s.next >= s.jobs.length) return;
-    const job = s.jobs[s.next++];
+    if (!s.active || s.next >= s.chains.length) return;
+    const chain = s.chains[s.next++];
     const w = new Worker(this.workerUrl, { type: "module" });
-    s.running.set(job, w);
-    const end = (row, error) => {
-      w.terminate();
-      s.running.delete(job);
+    // `running` maps the point going on to its worker (progress reads its seconds and frac).
+    let current = chain.points[0];
+    s.running.set(current, w);
+    const pointDone = (job, row, error) => {
       if (!s.active || this.sweep !== s) return;
+      s.running.delete(job);
       s.finished++;
       s.doneSeconds += job.seconds;
       if (row) {
@@ -209,22 +220,48 @@ export class SweepRunner {
         this.hooks.onRow?.(s, row);
       }
       if (error) s.errors.push(`${s.spec.parameter} = ${job.value}, ${job.model}: ${error}`);
+      const next = chain.points[chain.points.indexOf(job) + 1];
+      if (next) {
+        current = next;
+        s.running.set(next, w);
+      }
       this.hooks.onProgress?.(s);
       if (s.finished === s.jobs.length) {
         s.active = false;
         s.t1 = performance.now();
         this.hooks.onFinish?.(s);
-      } else this.#launch(s);
+      }
+    };
+    const chainDone = () => {
+      w.terminate();
+      for (const job of chain.points) {
+        // A worker that died before a point's message: that point and the rest of its chain failed.
+        if (s.active && this.sweep === s && !s.rows.some((r) => r.index === job.index && r.model === job.model) && !job.reported) pointDone(job, null, "the worker stopped");
+      }
+      if (s.active && this.sweep === s) this.#launch(s);
     };
     w.onmessage = (ev) => {
       const msg = ev.data;
+      const job = chain.points[msg.k];
       if (msg.type === "progress") {
         job.frac = msg.totalSteps ? msg.stepsDone / msg.totalSteps : 0;
         if (s.active && this.sweep === s) this.hooks.onProgress?.(s);
-      } else if (msg.type === "done") end({ index: job.index, value: job.value, model: job.model, result: JSON.parse(msg.resultJson) });
-      else if (msg.type === "error") end(null, msg.message);
+      } else if (msg.type === "point") {
+        job.reported = true;
+        pointDone(job, { index: job.index, value: job.value, model: job.model, result: JSON.parse(msg.resultJson) });
+      } else if (msg.type === "point-error") {
+        job.reported = true;
+        pointDone(job, null, msg.message);
+      } else if (msg.type === "chain-done") chainDone();
     };
-    w.onerror = (ev) => end(null, ev.message || "the worker failed to start");
-    w.postMessage({ type: "run", engineUrl: this.engineUrl, caseJson: job.caseJson, model: job.model, kind: "rotor" });
+    w.onerror = (ev) => {
+      const at = chain.points.find((j) => !j.reported);
+      if (at) {
+        at.reported = true;
+        pointDone(at, null, ev.message || "the worker failed to start");
+      }
+      chainDone();
+    };
+    w.postMessage({ type: "chain", engineUrl: this.engineUrl, caseJsons: chain.points.map((j) => j.caseJson), model: chain.model, kind: "rotor" });
   }
 }
