@@ -219,7 +219,7 @@ class Layout {
             options: [
               { id: "none", label: "none (run at the collective and rpm given)", items: [] },
               {
-                id: "target", label: "to a target (src/driver/trim.rs)", items: [
+                id: "target", label: "to a target", items: [
                   { kind: "select", path: "operation.trim.target", label: "Hold", options: choicesOf("operation.trim.target") },
                   this.num("operation.trim.value", "Target value", null, { hint: "in the held quantity's unit: N, W, N m (C_T: none)" }),
                   { kind: "select", path: "operation.trim.by", label: "By", options: choicesOf("operation.trim.by"), hint: "the case's collective or rpm is where the search starts" },
