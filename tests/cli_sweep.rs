@@ -1,5 +1,7 @@
-//! `ullt sweep`: every point is the single run of its case, bit for bit (the sweep's JSON
-//! against `driver::run_case` of the point's case, in this process); a J sweep sets the
+//! `ullt sweep`: a point that starts its chain (`driver::sweep::chains`; every point of a
+//! sweep of at most 4) and, with `--cold`, every point is the single run of its case, bit
+//! for bit (the sweep's JSON against `driver::run_case` of the point's case, in this
+//! process; the continued points are `sweep_continuation`'s); a J sweep sets the
 //! axial speed to `J n D` (checked against the coefficients' own J, 1e-12); the CSV states
 //! each formula and has one row per point and model; bad ranges and parameters are refused
 //! naming what was wrong, and a sweep priced over the limit needs --force.
@@ -76,6 +78,23 @@ fn every_sweep_point_is_its_single_run_bit_for_bit() {
     assert_eq!(rows.len(), 1 + 3 * 2, "header + one row per point and model");
     let first: Vec<&str> = rows[1].split(',').collect();
     assert_eq!((first[0].parse::<f64>().unwrap(), first[1]), (2.0, "bemt"));
+}
+
+/// `--cold`: six points, each its single run to the bit (the path before chains).
+#[test]
+fn a_cold_sweep_is_every_point_s_single_run() {
+    let (case, path) = small_case_file("bo105-hover", vec![Model::Ll]);
+    let out = ullt(&["sweep", path.to_str().unwrap(), "--vary", "collective_deg=2:7:1", "--cold"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["stats"]["chains"], 0);
+    for p in json["points"].as_array().unwrap() {
+        let value = p["value"].as_f64().unwrap();
+        let (result, _) = ullt::driver::run_case(&Parameter::CollectiveDeg.apply(&case, value).unwrap()).unwrap();
+        let ModelResult::Rotor(r) = &result.models["ll"] else { panic!() };
+        let t = p["models"]["ll"]["mean_last_rev"]["thrust_n"].as_f64().unwrap();
+        assert_eq!(t.to_bits(), r.mean_last_rev.thrust_n.to_bits(), "T at {value}");
+    }
 }
 
 #[test]

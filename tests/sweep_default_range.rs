@@ -24,7 +24,11 @@ fn a_propeller_sweeps_j_from_zero_past_its_windmill_point() {
     eprintln!("apc-10x7sf: windmill J {jw}, default range {:?}", default_range(&case, &Parameter::AdvanceRatio));
     assert!((0.6..1.1).contains(&jw), "windmill J = {jw}, geometric P/D = 0.7");
     let j = values(&case, "j");
-    assert_eq!(default_range(&case, &Parameter::AdvanceRatio).as_deref(), Some("0:0.9:0.1"), "the page's e2e test expects it");
+    assert_eq!(
+        default_range(&case, &Parameter::AdvanceRatio).as_deref(),
+        Some("0:0.9:0.1"),
+        "the page's e2e test expects it"
+    );
     assert_eq!(j[0], 0.0);
     let last = *j.last().unwrap();
     assert!(last > 1.05 * jw && last < 1.4 * jw, "last J {last} against windmill {jw}");

@@ -369,7 +369,6 @@ fn rotor_limits() -> BTreeMap<String, Limit> {
         real("operation.speed_of_sound_m_s", SPEED_OF_SOUND_M_S),
         real("operation.collective_deg", COLLECTIVE_DEG),
         real("operation.collective_075r_deg", COLLECTIVE_DEG),
-        real("operation.trim.tolerance", TRIM_TOLERANCE),
         real("motion.pitch[].amplitude_deg", PITCH_AMPLITUDE_DEG),
         real("motion.pitch[].per_rev", PER_REV),
         scaled("motion.flap[].tip_amplitude_m", Interval::closed(0.0, FLAP_TIP_FRACTION_OF_RADIUS, "m"), R),
