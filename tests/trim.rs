@@ -162,3 +162,36 @@ fn a_trim_is_priced_as_its_runs() {
     assert_eq!(b.seconds, 8.0 * a.seconds);
     assert_eq!(b.memory_bytes, a.memory_bytes);
 }
+
+/// `ullt run` of a trimmed case: each run of the trim on stderr, the outcome in the JSON;
+/// a target out of reach exits 1 with the reason on stderr and the result on stdout.
+#[test]
+fn ullt_run_reports_the_trim() {
+    let dir = std::env::temp_dir().join(format!("ullt-trim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (value, ok) in [(3254.0, true), (1e6, false)] {
+        let mut c = shrunk_bo105(vec![Model::Bemt]);
+        c.operation.trim = Some(Trim {
+            target: TrimTarget::ThrustN,
+            value,
+            by: TrimControl::Rpm,
+            tolerance: None,
+            max_iterations: Some(12),
+        });
+        let path = dir.join(format!("trim-{value}.json"));
+        std::fs::write(&path, serde_json::to_string(&Case::Rotor(c)).unwrap()).unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_ullt"))
+            .args(["run", path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains("bemt trim run 1: rpm = 1041 gave thrust_n"), "{stderr}");
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let trim = &json["models"]["bemt"]["trim"];
+        assert_eq!(trim["reached"], ok, "{trim}");
+        assert_eq!(out.status.success(), ok, "{stderr}");
+        if !ok {
+            assert!(stderr.contains("out of reach"), "{stderr}");
+        }
+    }
+}

@@ -1,14 +1,16 @@
 //! `ullt run CASE.json|NAME [--csv FILE] [--force]`: runs every model of a case
-//! ([`crate::driver::run_case`]) and prints the result JSON. A case the cost model prices
+//! ([`crate::driver::run_case`]; a trimmed case prints each run of its trim on stderr)
+//! and prints the result JSON. A case the cost model prices
 //! above [`RUN_LIMIT_S`] is refused (exit 2, with the estimate) unless `--force`.
 
 use super::CliError;
 use crate::case::presets;
 use crate::case::result::{ModelResult, RunResult};
+use crate::case::validate::fmt_f64;
 use crate::case::validate::{shown_input, MAX_CASE_BYTES};
 use crate::case::Case;
 use crate::driver::cost::{estimate_run, human_seconds};
-use crate::driver::{accept_case, run_case};
+use crate::driver::{accept_case, run_case, run_case_reporting};
 
 /// Reads a case from a preset name or a file path; a bad case is a usage error naming the
 /// field, the value and the accepted range.
@@ -148,7 +150,26 @@ pub fn run(args: RunArgs) -> Result<String, CliError> {
             RUN_LIMIT_S
         )));
     }
+    let trim = match &case {
+        Case::Rotor(c) => c.operation.trim.clone(),
+        Case::Wing(_) => None,
+    };
+    // A trim's progress: one line per run of each model, on stderr.
+    let report = |m: crate::case::Model, n: usize, [control, achieved]: [f64; 2]| {
+        if let Some(t) = &trim {
+            eprintln!(
+                "{} trim run {n}: {} = {} gave {} = {} (target {})",
+                m.key(),
+                t.by.key(),
+                fmt_f64(control),
+                t.target.key(),
+                fmt_f64(achieved),
+                fmt_f64(t.value)
+            );
+        }
+    };
     let (result, error, tips) = match &tip_vortex {
+        None if trim.is_some() => run_case_reporting(&case, &report).map(|(r, e)| (r, e, Vec::new())),
         None => run_case(&case).map(|(r, e)| (r, e, Vec::new())),
         Some(_) => crate::driver::run_case_tip_vortex(&case),
     }

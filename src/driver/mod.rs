@@ -55,6 +55,31 @@ pub fn run_case(case: &Case) -> Result<(RunResult, Option<SolverError>), String>
     run_models(case, |m| TrimmedRun::new(case, m), |s| (s.run().err(), ())).map(|(r, e, _)| (r, e))
 }
 
+/// [`run_case`], calling `each_run(model, runs, [control, achieved])` whenever a model's
+/// trim finishes one of its runs (from that model's thread): the progress of a trim.
+pub fn run_case_reporting(
+    case: &Case,
+    each_run: &(dyn Fn(crate::case::Model, usize, [f64; 2]) + Sync),
+) -> Result<(RunResult, Option<SolverError>), String> {
+    let each = |s: &mut TrimmedRun| {
+        let mut seen = 0;
+        let chunk = s.simulation().steps_per_rev().max(1);
+        while !s.done() {
+            if let Err(e) = s.advance(chunk) {
+                return (Some(e), ());
+            }
+            if s.iterations() > seen {
+                seen = s.iterations();
+                if let Some(&last) = s.iterates().last() {
+                    each_run(s.model(), seen, last);
+                }
+            }
+        }
+        (None, ())
+    };
+    run_models(case, |m| TrimmedRun::new(case, m), each).map(|(r, e, _)| (r, e))
+}
+
 /// What a model's converged run hands to the same model's run at the next point of a
 /// chain (a sweep's): its state and, trimmed, its trimmed control.
 pub type HandOn = (Option<continuation::Continuation>, Option<trim::TrimSeed>);
