@@ -195,3 +195,29 @@ fn ullt_run_reports_the_trim() {
         }
     }
 }
+
+/// A sweep trims every point: apc-10x7sf (BEMT) held at 4 N by rpm over its flight speed,
+/// 8 points in 4 chains; a continued point starts at its neighbour's trimmed rpm and slope
+/// and needs fewer runs than a chain's first point.
+#[test]
+fn a_sweep_trims_every_point() {
+    let mut c = rotor_preset("apc-10x7sf");
+    c.solver.models = vec![Model::Bemt];
+    let case = trimmed(c, TrimTarget::ThrustN, 4.0, TrimControl::Rpm);
+    let values: Vec<f64> = (1..=8).map(|k| 2.0 * k as f64).collect();
+    let p = ullt::case::sweep::Parameter::AxialSpeed;
+    let points = ullt::driver::sweep::point_cases(&case, &p, &values).unwrap();
+    let swept = ullt::driver::sweep::run_sweep(&points, &values, &|_, _| {}).unwrap();
+    let runs: Vec<u32> = swept
+        .iter()
+        .map(|pt| {
+            let t = pt.models["bemt"].trim.as_ref().expect("trimmed");
+            assert!(t.reached && t.residual.abs() <= 5e-4, "{} m/s: {t:?}", pt.value);
+            t.iterations
+        })
+        .collect();
+    let (first, continued): (Vec<_>, Vec<_>) = runs.iter().enumerate().partition(|(k, _)| k % 2 == 0);
+    let sum = |v: Vec<(usize, &u32)>| v.into_iter().map(|(_, n)| *n).sum::<u32>();
+    let (a, b) = (sum(first), sum(continued));
+    assert!(b < a, "runs: chain starts {a}, continued {b} ({runs:?})");
+}
