@@ -305,7 +305,6 @@ impl TrimmedRun {
         let (x, f) = (*x, *f);
         // The quantity rises with the control (module docs); C_T by rpm has no sign.
         let rises = !(t.by == TrimControl::Rpm && t.target == TrimTarget::Ct);
-        let sign = t.value.signum();
         let slope = match self.runs.len() {
             1 => self.seed_slope,
             n => {
@@ -314,7 +313,8 @@ impl TrimmedRun {
             }
         };
         if let Some(s) = slope {
-            if rises && s * sign <= 0.0 && self.runs.len() >= 2 {
+            // f is scaled by |value|, so it rises with the quantity whatever the target's sign.
+            if rises && s <= 0.0 && self.runs.len() >= 2 {
                 return Err(self.out_of_reach(t, "falls"));
             }
         }
@@ -324,7 +324,7 @@ impl TrimmedRun {
         };
         let mut step = match (slope, t.by) {
             (Some(s), _) if s != 0.0 && s.is_finite() => -f / s,
-            (_, TrimControl::CollectiveDeg) => -sign * f.signum(),
+            (_, TrimControl::CollectiveDeg) => -f.signum(),
             (_, TrimControl::Rpm) => {
                 let power = match t.target {
                     TrimTarget::ThrustN | TrimTarget::TorqueNm => 2.0,
