@@ -221,3 +221,33 @@ fn a_sweep_trims_every_point() {
     let (a, b) = (sum(first), sum(continued));
     assert!(b < a, "runs: chain starts {a}, continued {b} ({runs:?})");
 }
+
+/// Past stall (the NACA 23012 polar of NACA Report 824, c_l,max at 16.2°) the BO-105 model
+/// rotor's thrust stops rising with collective: 30 kN is out of reach, and the refusal
+/// says so with the nearest run (below 30 kN) and names the collective.
+#[test]
+fn a_thrust_past_stall_is_refused() {
+    let mut c = shrunk_bo105(vec![Model::Bemt]);
+    c.rotor.airfoil = ullt::case::Airfoil::Polar {
+        lift_slope_per_rad: c.rotor.airfoil.lift_slope_per_rad(),
+        polar: ullt::case::PolarSource::Shipped("naca23012-tr824-re3e6".into()),
+    };
+    c.operation.trim = Some(Trim {
+        target: TrimTarget::ThrustN,
+        value: 30_000.0,
+        by: TrimControl::CollectiveDeg,
+        tolerance: None,
+        max_iterations: Some(30),
+    });
+    let (r, e) = run_case(&Case::Rotor(c)).unwrap();
+    let text = e.expect("refused").to_string();
+    eprintln!("{text}");
+    assert!(
+        text.contains("out of reach by collective_deg") && text.contains("30000 N") && text.contains("stall"),
+        "{text}"
+    );
+    let ModelResult::Rotor(m) = &r.models["bemt"] else { unreachable!() };
+    let t = m.trim.as_ref().unwrap();
+    assert!(!t.reached && t.achieved < 30_000.0, "{t:?}");
+    eprintln!("{:?}", t.history);
+}
