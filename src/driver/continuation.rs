@@ -25,8 +25,9 @@
 //! 10 (the inflow and the angles of the estimate agree with each other, the converged
 //! inflow and the estimate's angles do not).
 //!
-//! The run is the same run otherwise (same steps, same convergence test); it lands on the
-//! same fixed point within its convergence tolerance, and its numbers depend only on the
+//! Only a converged run hands on ([`Continuation::of`]). The run is the same run
+//! otherwise (same steps, same convergence test); it lands on the same fixed point within
+//! its convergence tolerance, and its numbers depend only on the
 //! chain of points it followed, so a chain run anywhere (natively, in a Web Worker) gives
 //! the same bits. Free wakes, whose state is the wake's shape, and wings start as before.
 
@@ -52,10 +53,18 @@ fn estimate(rotor: &Rotor) -> (f64, Vec<f64>) {
 }
 
 impl Continuation {
-    /// What the converged run `result` on `rotor` hands on; `None` when it has no spanwise
-    /// means (fewer than one revolution), a section count other than the rotor's, or a
-    /// value that is not finite.
+    /// What the converged run `result` on `rotor` hands on; `None` when it did not
+    /// converge (its state is not a fixed point: the next run starts cold), has no spanwise
+    /// means, a section count other than the rotor's, or a value that is not finite.
+    ///
+    /// Not converged: `bo105-hover` at 1° collective (a prescribed helix near zero thrust
+    /// rings for the whole 30 revolutions) handed its state to 2°, whose USLL run then
+    /// stopped 0.41% from its single run (both "converged", changing less than 0.1% a
+    /// revolution while still drifting); started cold, 2° is its single run.
     pub fn of(rotor: &Rotor, result: &RotorModelResult) -> Option<Continuation> {
+        if !result.convergence.converged {
+            return None;
+        }
         let span = result.span_mean_last_rev.as_ref()?;
         let (v, eps) = estimate(rotor);
         if span.induced_angle_deg.len() != eps.len() {
