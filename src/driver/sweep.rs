@@ -11,8 +11,8 @@
 //! chain's first point from the blade-element estimate as a single run does. A continued
 //! point lands on its single run's fixed point within the convergence tolerance in fewer
 //! revolutions (README, *Speed*). The chains are independent, so natively they run side by
-//! side ([`run_sweep`], one thread each), and the page gives each chain and model to a Web
-//! Worker (`web/js/sweep.js`): the same chains, so the same numbers to the bit.
+//! side as the cores allow ([`run_sweep`]), and the page gives each chain and model to a
+//! Web Worker (`web/js/sweep.js`): the same chains, so the same numbers to the bit.
 
 use super::cost::estimate_run;
 use super::{run_case, run_case_continued, HandOn};
@@ -114,7 +114,9 @@ pub fn chains(points: usize) -> Vec<std::ops::Range<usize>> {
     out
 }
 
-/// Runs the points of a sweep by [`chains`], the chains side by side (one thread each);
+/// Runs the points of a sweep by [`chains`], as many chains at once as the cores hold
+/// their models (`available_parallelism / models`, at least one: every point runs its
+/// models on threads of their own, and more runs than cores only share the caches);
 /// `done(index, point)` is called as each point finishes (from the chain's thread).
 /// Returns the points in order. The numbers do not depend on the threads.
 pub fn run_sweep(
@@ -123,22 +125,36 @@ pub fn run_sweep(
     done: &(dyn Fn(usize, &SweepPoint) + Sync),
 ) -> Result<Vec<SweepPoint>, String> {
     let ranges = chains(points.len());
-    let outs: Vec<Result<Vec<SweepPoint>, String>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = ranges
-            .iter()
-            .map(|range| {
-                let range = range.clone();
-                scope.spawn(move || {
-                    let mut from: BTreeMap<crate::case::Model, HandOn> = BTreeMap::new();
-                    let mut out = Vec::with_capacity(range.len());
-                    for i in range {
-                        let (result, error, hand) = run_case_continued(&points[i], &from)?;
-                        from = hand.into_iter().collect();
-                        let p = point_of(result, error.map(|e| e.to_string()), values[i]);
-                        done(i, &p);
-                        out.push(p);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let models = points.first().map_or(1, |c| c.solver().models.len().max(1));
+    let lanes = (cores / models).clamp(1, ranges.len().max(1));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let run_chain = |range: std::ops::Range<usize>| -> Result<Vec<(usize, SweepPoint)>, String> {
+        let mut from: BTreeMap<crate::case::Model, HandOn> = BTreeMap::new();
+        let mut out = Vec::with_capacity(range.len());
+        for i in range {
+            let (result, error, hand) = run_case_continued(&points[i], &from)?;
+            from = hand.into_iter().collect();
+            let p = point_of(result, error.map(|e| e.to_string()), values[i]);
+            done(i, &p);
+            out.push((i, p));
+        }
+        Ok(out)
+    };
+    let outs: Vec<Result<Vec<(usize, SweepPoint)>, String>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..lanes)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        let k = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                        let Some(range) = ranges.get(k) else { break };
+                        match run_chain(range.clone()) {
+                            Ok(v) => mine.extend(v),
+                            Err(e) => return Err(e),
+                        }
                     }
-                    Ok(out)
+                    Ok(mine)
                 })
             })
             .collect();
@@ -148,7 +164,8 @@ pub fn run_sweep(
     for o in outs {
         all.extend(o?);
     }
-    Ok(all)
+    all.sort_by_key(|(i, _)| *i);
+    Ok(all.into_iter().map(|(_, p)| p).collect())
 }
 
 /// A point's curve values from its run's result file.
