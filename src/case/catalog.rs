@@ -258,6 +258,8 @@ pub fn catalog() -> Catalog {
             ("solver.core_model", choices_of(&CoreModel::CHOICES)),
             ("solver.probe_spacing", choices_of(&ProbeSpacingSpec::CHOICES)),
             ("wing.planform", choices_of(&Planform::CHOICES)),
+            ("operation.trim.target", choices_of(&TrimTarget::CHOICES.map(|(t, _, label)| (t, label)))),
+            ("operation.trim.by", choices_of(&TrimControl::CHOICES.map(|(c, _, label)| (c, label)))),
         ]),
         wake_shapes: crate::wake::model::rotor_wake_shape_texts()
             .map(|(name, label, description)| WakeShapeEntry { name, label, description })
