@@ -215,7 +215,11 @@ test("mutated polar files are refused naming the line or read whole (wasm parse_
   const pkg = await loadEngine();
   const dir = path.join(ROOT, "tests", "data", "polars");
   const bases = ["NACA 0012_T1_Re1.000_M0.00_N6.0.txt", "CLARK Y AIRFOIL_T1_Re0.500_M0.00_N7.0.txt"].map((f) => readFileSync(path.join(dir, f), "utf8"));
-  for (const p of JSON.parse(pkg.shipped_polars_json())) bases.push(`alpha_deg,cl,cd\n${p.polar_alpha_deg_cl_cd.map((r) => r.join(",")).join("\n")}\n`);
+  // The shipped polars' tables (the polar sets by Reynolds number in the same list carry no
+  // table of their own: their files are the XFLR5 ones under tests/data/polars).
+  for (const p of JSON.parse(pkg.shipped_polars_json()).filter((p) => p.polar_alpha_deg_cl_cd)) {
+    bases.push(`alpha_deg,cl,cd\n${p.polar_alpha_deg_cl_cd.map((r) => r.join(",")).join("\n")}\n`);
+  }
   const rand = mulberry32(SEED + 1);
   const t0 = Date.now();
   const counts = { read: 0, refused: 0 };
