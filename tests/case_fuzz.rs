@@ -280,6 +280,16 @@ fn bad_nulls(v: &Value, path: &str, out: &mut Vec<String>) {
     }
 }
 
+/// A file reader's refusal of `text`, as every reader must give it: a line within the file
+/// (0 for the whole file), one line of message under 400 characters, no long piece of the
+/// file quoted.
+fn assert_refused_cleanly(label: &str, text: &str, e: &ullt::case::polar_file::LineError) {
+    let line = e.to_string();
+    assert!(e.line <= text.lines().count() + 1, "{label}: line {} of {}", e.line, text.lines().count());
+    assert!(!line.contains('\n') && line.len() < 400, "{label}: a long message: {line:?}");
+    assert!(quotes_short(&line), "{label}: quotes a long piece of the file: {line:.400}");
+}
+
 #[test]
 fn mutated_cases_are_refused_cleanly_or_accepted_within_the_limits() {
     let start = Instant::now();
@@ -444,10 +454,7 @@ fn mutated_polar_files_are_refused_naming_the_line_or_read_whole() {
         match verdict {
             Err(e) => {
                 refused += 1;
-                let line = e.to_string();
-                assert!(e.line <= text.lines().count() + 1, "{label}: line {} of {}", e.line, text.lines().count());
-                assert!(!line.contains('\n') && line.len() < 400, "{label}: a long message: {line:?}");
-                assert!(quotes_short(&line), "{label}: quotes a long piece of the file: {line:.400}");
+                assert_refused_cleanly(&label, &text, &e);
             }
             Ok(p) => {
                 read += 1;
@@ -712,10 +719,7 @@ fn mutated_apc_geometry_files_are_refused_naming_the_line_or_read_whole() {
         match verdict {
             Err(e) => {
                 refused += 1;
-                let line = e.to_string();
-                assert!(e.line <= text.lines().count() + 1, "{label}: line {} of {}", e.line, text.lines().count());
-                assert!(!line.contains('\n') && line.len() < 400, "{label}: a long message: {line:?}");
-                assert!(quotes_short(&line), "{label}: quotes a long piece of the file: {line:.400}");
+                assert_refused_cleanly(&label, &text, &e);
             }
             Ok(g) => {
                 read += 1;

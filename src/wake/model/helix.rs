@@ -57,6 +57,16 @@ pub struct WakeTable {
     pub drift: Vec<DVec3>,
 }
 
+/// `p` turned about `z` by the angle whose `(sin, cos)` is `(s, c)`.
+pub fn turned(p: DVec3, (s, c): (f64, f64)) -> DVec3 {
+    DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z)
+}
+
+/// `(sin, cos)` of the sum of two angles given by theirs.
+pub fn compose((s, c): (f64, f64), (sf, cf): (f64, f64)) -> (f64, f64) {
+    (s * cf + c * sf, c * cf - s * sf)
+}
+
 /// `(sin, cos)` of the angle about `z` of the trailing edge `te`'s tip node (the last):
 /// the turn from a [`WakeTable`]'s frame to the blade's now. Taken from the point itself,
 /// not from a trigonometric function of the azimuth, so that laying a table costs a square
@@ -109,16 +119,14 @@ impl RigidWake {
         match &self.shape {
             WakeShape::Uniform => {
                 for (o, p) in out.iter_mut().zip(te) {
-                    *o = DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z) + shift;
+                    *o = turned(*p, (s, c)) + shift;
                 }
             }
             WakeShape::SemiEmpirical(l) => l.lay(te, (s, c), self.spin.abs() * age, shift, out),
             WakeShape::Table(t) => {
-                let (sf, cf) = blade_frame(te);
-                let (s, c) = (s * cf + c * sf, c * cf - s * sf);
+                let turn = compose((s, c), blade_frame(te));
                 for (k, o) in out.iter_mut().enumerate() {
-                    let p = t.at(age_steps, k);
-                    *o = DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z) + shift;
+                    *o = turned(t.at(age_steps, k), turn) + shift;
                 }
             }
         }

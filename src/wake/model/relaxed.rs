@@ -59,7 +59,7 @@
 //! estimate's `C_T`, rolled up as above; the first relaxation comes after one revolution on
 //! it (so every row carries circulation the blade has shed, [`super::helix`]'s renewal).
 
-use super::helix::{blade_frame, renew_start_rows, WakeTable};
+use super::helix::{blade_frame, compose, renew_start_rows, turned, WakeTable};
 use super::momentum::MomentumInflow;
 use super::semi_empirical::{LandgrebeRotor, SemiEmpirical, ROLL_UP_AGE};
 use super::{InducedField, Release, RigidWake, RotorWake, WakeModel, WakeShape};
@@ -188,7 +188,7 @@ impl RelaxedWake {
     /// nearest its centroid for the others), moved to start where the near wake ends.
     fn start_table(&self, te: &[DVec3], ages: usize, dt: f64, gammas: &[&[f64]]) -> WakeTable {
         let (sf, cf) = blade_frame(te);
-        let te: Vec<DVec3> = te.iter().map(|&p| turn(p, (-sf, cf))).collect();
+        let te: Vec<DVec3> = te.iter().map(|&p| turned(p, (-sf, cf))).collect();
         let te = te.as_slice();
         let n = te.len();
         let bands = self.bands(n);
@@ -252,15 +252,14 @@ impl RelaxedWake {
         self.cache_turns(rows + 1, dt);
         // The table's frame: the trailing edge's tip on +x.
         let (sf, cf) = blade_frame(te);
-        let te_table: Vec<DVec3> = te.iter().map(|&p| turn(p, (-sf, cf))).collect();
+        let te_table: Vec<DVec3> = te.iter().map(|&p| turned(p, (-sf, cf))).collect();
         // The wake as the blade at `te` sees it: row i is i + 1 steps old and turned back
         // as many steps.
         let mut now = lattice.clone();
         for (i, row) in now.rows.iter_mut().enumerate() {
-            let (s, c) = self.turns[i + 1];
-            let (s, c) = (s * cf + c * sf, c * cf - s * sf);
+            let to_now = compose(self.turns[i + 1], (sf, cf));
             for (k, p) in row.pos.iter_mut().enumerate() {
-                *p = turn(old.at(i + 1, k), (s, c));
+                *p = turned(old.at(i + 1, k), to_now);
             }
         }
         let near = self.near_rows(dt).min(rows - 1);
@@ -279,9 +278,8 @@ impl RelaxedWake {
         let induced = field.velocities_merged(&now, &points, Merging { fine: free + 1, max: merged });
         // Each free node's velocity back in the frame of its release.
         let velocity = |a: usize, b: usize| {
-            let (s, c) = self.turns[a];
-            let (s, c) = (s * cf + c * sf, c * cf - s * sf);
-            turn(induced[nb * (a - near) + b], (-s, c)) + self.freestream
+            let (s, c) = compose(self.turns[a], (sf, cf));
+            turned(induced[nb * (a - near) + b], (-s, c)) + self.freestream
         };
         let (mut y, mut x) = near_wake_rows(&te_table, &gammas, &bands, near, self.near_velocity() * dt);
         let drift: Vec<DVec3> = (0..nb).map(|b| self.axis * self.axis.dot(velocity(free, b)) * dt).collect();
@@ -317,11 +315,6 @@ impl RelaxedWake {
             self.turns.push((libm::sin(angle), libm::cos(angle)));
         }
     }
-}
-
-/// `p` turned by `(s, c)` (sine and cosine) about `z`.
-fn turn(p: DVec3, (s, c): (f64, f64)) -> DVec3 {
-    DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z)
 }
 
 /// The bands of span nodes (`0..nodes`) that each roll up into one vortex: the tip band,
