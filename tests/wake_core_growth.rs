@@ -60,7 +60,7 @@ fn lattice_filaments_carry_their_age() {
         dt,
     };
     let (w, te) = lattice(12, sections);
-    for merging in [Merging::NONE, Merging { fine: 4, max: 4 }] {
+    for merging in [Merging::NONE, Merging::doubling(4, 4), Merging { fine: 2, max: 4, uniform: Some((9, 3)) }] {
         let mut s = Segments::default();
         w.trailed(&te, &cores, merging, &mut s);
         // Each trailed filament runs between x = i and x = j (rows are at x = 1 + index):

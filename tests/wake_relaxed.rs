@@ -23,8 +23,11 @@ use glam::DVec3;
 use ullt::case::{Case, FreeWakeMethod, Model, WakeKind};
 use ullt::driver::Simulation;
 use ullt::wake::biot_savart::{induced_velocity, CoreModel, Segments};
-use ullt::wake::lattice::trailed_strength;
-use ullt::wake::model::{bands, near_wake_rows, RigidWake, SemiEmpiricalShape, WakeShape, WakeTable, INNER_ITERATIONS};
+use ullt::wake::lattice::{groups, trailed_strength, Merging};
+use ullt::wake::model::{
+    bands, near_wake_rows, FreeLayout, RigidWake, SemiEmpiricalShape, WakeShape, WakeTable, FINE_MARGIN_DEG,
+    FREE_AGE_STEP_DEG, INNER_ITERATIONS,
+};
 
 #[test]
 fn compacted_segments_merge_runs_on_one_line_and_keep_the_rest() {
@@ -116,6 +119,38 @@ fn bands_partition_the_span_with_the_tip_band_outboard_of_the_peak() {
         assert_eq!(b.last().unwrap().start, split + 1, "{b:?}");
         assert_eq!(b.len(), root_bands.min(split + 1) + 1, "{b:?}");
     }
+}
+
+#[test]
+fn a_uniform_stretch_of_merged_rows_comes_in_groups_of_its_size_between_the_single_and_doubling_rows() {
+    // 3 rows single, then groups of 4 to row 13 (the last cut), then the doubling rule
+    // (group size 2^(i/3), at most 8) from row 13 on.
+    let m = Merging { fine: 3, max: 8, uniform: Some((13, 4)) };
+    let expected: Vec<std::ops::Range<usize>> = vec![0..1, 1..2, 2..3, 3..7, 7..11, 11..13, 13..21, 21..29, 29..30];
+    assert_eq!(groups(30, m), expected);
+    assert_eq!(groups(30, Merging::doubling(3, 8)), groups(30, Merging { fine: 3, max: 8, uniform: None }));
+}
+
+#[test]
+fn the_free_nodes_lie_at_the_blades_step_past_the_first_blade_passage_then_at_the_age_step() {
+    // bo105-hover: 2.5° steps, 4 blades, 3 free revolutions of 20.
+    let l = FreeLayout::new(144.0, 4, 432, 2880);
+    let at = |deg: f64| (deg / 2.5).round() as usize;
+    assert_eq!((l.near, l.fine, l.free, l.far_chord), (at(20.0), at(90.0 + FINE_MARGIN_DEG), 432, at(20.0)));
+    assert_eq!(l.stride, at(FREE_AGE_STEP_DEG));
+    assert_eq!(l.ages.len(), (l.fine - l.near) + (l.free - l.fine).div_ceil(l.stride) + 1);
+    assert_eq!((l.ages[0], *l.ages.last().unwrap()), (l.near, l.free));
+    for a in l.near..=l.free {
+        let j = l.node_at_or_before(a);
+        assert!(l.ages[j] <= a && l.ages.get(j + 1).is_none_or(|&next| a < next), "age {a}: node {j} of {:?}", l.ages);
+    }
+    // Every node a group's last row: the filaments between two nodes are one.
+    let ends: Vec<usize> =
+        groups(2880, l.merging()).iter().map(|g| g.end).filter(|&e| e >= l.near && e <= l.free).collect();
+    assert_eq!(ends, l.ages);
+    // At a 10° blade step every row is a node.
+    let coarse = FreeLayout::new(36.0, 4, 72, 144);
+    assert_eq!(coarse.ages, (coarse.near..=coarse.free).collect::<Vec<_>>());
 }
 
 #[test]

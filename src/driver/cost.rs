@@ -25,7 +25,7 @@ use crate::case::validate::{CaseError, MAX_MEMORY_BYTES, MAX_RUN_SECONDS};
 use crate::case::{Case, FreeWakeMethod, Model, WakeKind, DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_TREE_THETA};
 use crate::solver::SectionModel;
 use crate::wake::lattice::{groups, Merging};
-use crate::wake::model::{INNER_ITERATIONS, ROLL_UP_AGE, ROOT_BANDS};
+use crate::wake::model::{FreeLayout, INNER_ITERATIONS, ROOT_BANDS};
 use crate::wake::tree::TreeSettings;
 use serde::Serialize;
 
@@ -397,22 +397,25 @@ fn relaxed(case: &Case) -> bool {
 /// The relaxed wake's own work beside a prescribed wake's (its kernels are built once per
 /// update, as a prescribed wake's once per revolution): every revolution
 /// [`INNER_ITERATIONS`] velocity evaluations by the tree code at its free nodes (a point
-/// per band and age, [`ROOT_BANDS`] + 1 bands, over the free rows), from every blade's
-/// filaments, a far-wake row a filament per band and its rung, merged beyond the free rows
-/// (about a third of the rows left), the near wake's rows whole; the tree's work per target
-/// as a time-marched rotor free wake's ([`rotor_free_wake_density`]): 103 s for the 12
-/// revolutions `bo105-hover` took, against 113 s measured on this machine under load.
+/// per band and node age of [`FreeLayout`], [`ROOT_BANDS`] + 1 bands), from every blade's
+/// filaments: the near wake's rows whole, a filament per band and its rung between two
+/// nodes and in every chord of the far wake; the tree's work per target as a time-marched
+/// rotor free wake's ([`rotor_free_wake_density`]) at the density of the free vortices'
+/// age step. `bo105-hover` (12 revolutions run): 16.8 s estimated against 18.7 s measured
+/// (README, *The relaxed free wake*).
 fn relaxation_work(est: &mut CostEstimate, case: &Case, z: &Sizes) {
     let Case::Rotor(c) = case else { return };
-    let (n, rows, spr) = (z.n, z.rows as f64, z.steps_per_rev as f64);
+    let (n, spr) = (z.n, z.steps_per_rev as f64);
     let bands = ROOT_BANDS as f64 + 1.0;
-    let free_rows = (c.solver.free_wake_revolutions.unwrap_or(DEFAULT_FREE_WAKE_REVOLUTIONS) * spr).round().min(rows);
-    let near = (ROLL_UP_AGE / (2.0 * std::f64::consts::PI) * spr).round();
-    let targets = bands * free_rows;
-    let far = (rows - free_rows).max(0.0) / 3.0;
-    let sources = ((free_rows + far) * 2.0 * bands + near * (2.0 * n + 1.0)) * z.blades;
+    let free_rows = (c.solver.free_wake_revolutions.unwrap_or(DEFAULT_FREE_WAKE_REVOLUTIONS) * spr).round() as usize;
+    let layout = FreeLayout::new(spr, z.blades as u32, free_rows.min(z.rows), z.rows);
+    let nodes = layout.ages.len() as f64;
+    let far = (z.rows.saturating_sub(layout.free)) as f64 / layout.far_chord as f64;
+    let targets = bands * nodes;
+    let sources = ((nodes + far) * 2.0 * bands + layout.near as f64 * (2.0 * n + 1.0)) * z.blades;
     let theta = c.solver.tree_theta.unwrap_or(DEFAULT_TREE_THETA);
-    let density = rotor_free_wake_density(n, spr);
+    let node_steps_per_rev = spr * nodes / (layout.free - layout.near + 1) as f64;
+    let density = rotor_free_wake_density(n, node_steps_per_rev);
     let per_update = targets * if theta > 0.0 { tree_work(theta, sources, density) } else { sources };
     est.direct_evaluations += z.revolutions.max(1.0) * INNER_ITERATIONS as f64 * per_update;
 }

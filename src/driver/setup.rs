@@ -137,7 +137,7 @@ pub fn rotor_stepping(case: &RotorCase, omega: f64) -> RotorStepping {
         wake_rows: (s.wake_revolutions.unwrap_or(4.0) * spr as f64).round() as usize,
         merging: match s.far_wake_coarsening.unwrap_or(DEFAULT_FAR_WAKE_COARSENING) {
             false => Merging::NONE,
-            true => Merging { fine: spr, max: (MAX_MERGED_AZIMUTH_DEG / step_deg).floor().max(1.0) as usize },
+            true => Merging::doubling(spr, (MAX_MERGED_AZIMUTH_DEG / step_deg).floor().max(1.0) as usize),
         },
     }
 }

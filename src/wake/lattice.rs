@@ -34,18 +34,28 @@ use std::ops::Range;
 /// rows stay single; beyond, groups double in size every further `fine` rows of age, up to
 /// `max` rows. For a rotor `fine` is one revolution and `max` spans at most
 /// 20° of azimuth (the driver's choice: see the README's study of the merged polygon's
-/// error, +0.3% thrust on `bo105-hover` at 20°, +1.1% at 40°).
+/// error, +0.3% thrust on `bo105-hover` at 20°, +1.1% at 40°). With `uniform`, the rows
+/// from `fine` up to its end come in groups of one size first (the relaxed free wake's
+/// vortices at their own age step, [`crate::wake::model::RelaxedWake`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Merging {
     /// Rows kept single.
     pub fine: usize,
     /// The most rows in one group.
     pub max: usize,
+    /// `Some((end, size))`: the rows from `fine` to `end` in groups of `size` rows (the last
+    /// cut at `end`); the doubling rule from `end` on.
+    pub uniform: Option<(usize, usize)>,
 }
 
 impl Merging {
     /// No merging: every row single.
-    pub const NONE: Merging = Merging { fine: usize::MAX, max: 1 };
+    pub const NONE: Merging = Merging { fine: usize::MAX, max: 1, uniform: None };
+
+    /// The first `fine` rows single, then groups doubling every `fine` rows up to `max`.
+    pub const fn doubling(fine: usize, max: usize) -> Merging {
+        Merging { fine, max, uniform: None }
+    }
 }
 
 /// Lamb-Oseen's constant in the core-growth law (the same `α` as the Lamb-Oseen kernel's).
@@ -142,9 +152,11 @@ pub fn groups(rows: usize, merging: Merging) -> Vec<Range<usize>> {
 
 /// The size of the group whose first row is row `i` (see [`groups`]).
 pub fn group_size(i: usize, merging: Merging) -> usize {
-    let Merging { fine, max } = merging;
+    let Merging { fine, max, uniform } = merging;
     if fine == 0 || i < fine {
         1
+    } else if let Some((end, size)) = uniform.filter(|&(end, _)| i < end) {
+        size.max(1).min(end - i)
     } else {
         (1usize << (i / fine).min(10)).min(max.max(1))
     }

@@ -52,7 +52,10 @@ mod semi_empirical;
 pub use free::FreeWake;
 pub use helix::{PrescribedWake, RigidWake, WakeShape, WakeTable};
 pub use momentum::{momentum_inflow, MomentumInflow};
-pub use relaxed::{bands, near_wake_rows, RelaxedWake, INNER_ITERATIONS, NODE_TOLERANCE, RELAXATION, ROOT_BANDS};
+pub use relaxed::{
+    bands, near_wake_rows, FreeLayout, RelaxedWake, FINE_MARGIN_DEG, FREE_AGE_STEP_DEG, INNER_ITERATIONS,
+    NODE_TOLERANCE, RELAXATION, ROOT_BANDS,
+};
 pub use semi_empirical::{
     fixed_point_distance, next_laid_ct, peak_section, roll_up, KocurekTangler, LandgrebeRotor, SemiEmpirical,
     SemiEmpiricalShape, ROLL_UP_AGE, SECANT_BASE, SECANT_SLOPE,

@@ -89,10 +89,74 @@ pub const ROOT_BANDS: usize = 4;
 /// 7e-3 `R` in six revolutions, with eight to 3e-4 `R`.
 pub const INNER_ITERATIONS: usize = 8;
 
+/// The free vortices' wake-age step (deg): their nodes and filaments in the relaxation,
+/// whatever the blades' azimuth step (the blades see the table at every row, its
+/// rows between two nodes integrated with the velocity linear in age). Bagai & Leishman
+/// (1995) generalized their relaxation to unequal azimuth and wake-age steps, "to maximize
+/// the fidelity of the results but minimize computational requirements"; the University
+/// of Maryland Free-Wake code reads the two apart (`dp`, `dz`, interpolated by
+/// `zif = dz/dp`). The README's study (*The relaxed free wake*) has 2.5°, 5° and 10° on
+/// `bo105-hover`.
+pub const FREE_AGE_STEP_DEG: f64 = 10.0;
+
+/// How far past the first blade passage the free vortices keep the blades' step.
+pub const FINE_MARGIN_DEG: f64 = 30.0;
+
 /// The RMS move of the free nodes per relaxation, over `R`, below which the relaxed wake
 /// counts as converged: `1e-4`, the free-wake issue's criterion (Bagai & Leishman's
 /// convergence is the RMS change of the nodes between iterations).
 pub const NODE_TOLERANCE: f64 = 1e-4;
+
+/// Rows (of a wake stepped `steps_per_rev` times a revolution) in `deg` of wake age,
+/// rounded, at least one.
+fn rows_in(deg: f64, steps_per_rev: f64) -> usize {
+    ((deg / 360.0 * steps_per_rev).round() as usize).max(1)
+}
+
+/// Where the relaxation puts its free nodes, in rows of the lattice (row `a − 1` is `a`
+/// steps old): the near wake's rows (single) to `near`, then the free vortices at the
+/// blades' step to `fine` (the first blade passage and [`FINE_MARGIN_DEG`] beyond, where
+/// the tip vortex passes the next blade), then at [`FREE_AGE_STEP_DEG`] (`stride` rows) to
+/// `free`; the filaments between two nodes merged to one, and the rows past the free
+/// length in chords of at most 20° (the blades' far wake: README, the merged polygon's
+/// study).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FreeLayout {
+    pub near: usize,
+    pub fine: usize,
+    pub free: usize,
+    pub stride: usize,
+    /// Rows in one chord of the far wake.
+    pub far_chord: usize,
+    /// The ages (steps) of the free nodes: `near..fine` one by one, then every `stride`, and
+    /// `free`.
+    pub ages: Vec<usize>,
+}
+
+impl FreeLayout {
+    /// The layout of a wake of `rows` rows stepped `steps_per_rev` times a revolution behind
+    /// each of `blades` blades, its first `free_rows` free.
+    pub fn new(steps_per_rev: f64, blades: u32, free_rows: usize, rows: usize) -> Self {
+        let near = rows_in(ROLL_UP_AGE.to_degrees(), steps_per_rev).min(rows.saturating_sub(1)).max(1);
+        let free = free_rows.clamp(near + 1, rows.max(near + 1));
+        let passage = 360.0 / blades.max(1) as f64;
+        let fine = rows_in(passage + FINE_MARGIN_DEG, steps_per_rev).clamp(near, free);
+        let stride = rows_in(FREE_AGE_STEP_DEG, steps_per_rev);
+        let ages = (near..fine).chain((fine..free).step_by(stride)).chain(std::iter::once(free)).collect();
+        Self { near, fine, free, stride, far_chord: rows_in(20.0, steps_per_rev), ages }
+    }
+
+    /// The rows' groups for the velocities at the free nodes: a filament between two nodes.
+    pub fn merging(&self) -> Merging {
+        Merging { fine: self.fine, max: self.far_chord, uniform: Some((self.free, self.stride)) }
+    }
+
+    /// The index in [`Self::ages`] of the last node at or before age `a` (`near..=free`).
+    pub fn node_at_or_before(&self, a: usize) -> usize {
+        let j = if a < self.fine { a - self.near } else { self.fine - self.near + (a - self.fine) / self.stride };
+        j.min(self.ages.len() - 1)
+    }
+}
 
 /// A rotor's free wake in hover or axial flight, relaxed to its fixed point in the blade's
 /// frame (the module docs).
@@ -262,24 +326,34 @@ impl RelaxedWake {
                 *p = turned(old.at(i + 1, k), to_now);
             }
         }
-        let near = self.near_rows(dt).min(rows - 1);
-        let free = self.free_rows.clamp(near + 1, rows);
+        let layout =
+            FreeLayout::new(std::f64::consts::TAU / (self.spin.abs() * dt), self.rotor.blades, self.free_rows, rows);
+        let FreeLayout { near, free, .. } = layout;
+        let ages = &layout.ages;
         let bands = self.bands(n);
         let nb = bands.len();
-        // The free nodes: each band's vortex from the end of the near wake on.
-        let mut points = Vec::with_capacity(nb * (free - near + 1));
-        for a in near..=free {
+        // The free vortices at their own age step (Bagai & Leishman's unequal azimuth and
+        // wake-age steps, [`FreeLayout`]): each band's vortex once per node.
+        let mut points = Vec::with_capacity(nb * ages.len());
+        for &a in ages {
             let row = &now.rows[a - 1].pos;
             points.extend(bands.iter().map(|band| row[band.start]));
         }
-        // The rows older than the free ones merged as the blades see the far wake (groups
-        // of at most 20° of azimuth: README, the merged polygon's study).
-        let merged = ((20f64.to_radians() / (self.spin.abs() * dt)).round() as usize).max(1);
-        let induced = field.velocities_merged(&now, &points, Merging { fine: free + 1, max: merged });
-        // Each free node's velocity back in the frame of its release.
+        let merging = layout.merging();
+        let induced = field.velocities_merged(&now, &points, merging);
+        // Each free node's velocity back in the frame of its release; between two nodes of
+        // the age step, linear in age.
+        let at_node = |j: usize, b: usize| {
+            let (s, c) = compose(self.turns[ages[j]], (sf, cf));
+            turned(induced[nb * j + b], (-s, c)) + self.freestream
+        };
         let velocity = |a: usize, b: usize| {
-            let (s, c) = compose(self.turns[a], (sf, cf));
-            turned(induced[nb * (a - near) + b], (-s, c)) + self.freestream
+            let j = layout.node_at_or_before(a);
+            if ages[j] == a || j + 1 == ages.len() {
+                return at_node(j, b);
+            }
+            let f = (a - ages[j]) as f64 / (ages[j + 1] - ages[j]) as f64;
+            at_node(j, b) * (1.0 - f) + at_node(j + 1, b) * f
         };
         let (mut y, mut x) = near_wake_rows(&te_table, &gammas, &bands, near, self.near_velocity() * dt);
         let drift: Vec<DVec3> = (0..nb).map(|b| self.axis * self.axis.dot(velocity(free, b)) * dt).collect();
@@ -290,13 +364,14 @@ impl RelaxedWake {
             y.push(band_row(n, &bands, &x));
         }
         // Relax, and measure the move of the free nodes (each band once per age).
+        let free_node = |a: usize, k: usize| (near..=free).contains(&a) && bands.iter().any(|band| band.start == k);
         let (mut sum, mut count) = (0.0, 0usize);
         for (a, row) in y.iter_mut().enumerate().skip(1) {
             for (k, p) in row.iter_mut().enumerate() {
                 let o = old.at(a, k);
                 let moved = (*p - o) * RELAXATION;
                 *p = o + moved;
-                if (near..=free).contains(&a) && bands.iter().any(|band| band.start == k) {
+                if free_node(a, k) {
                     sum += moved.length_squared();
                     count += 1;
                 }
