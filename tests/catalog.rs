@@ -288,13 +288,20 @@ fn the_catalog_lists_the_wake_shapes_the_case_accepts() {
 /// so a new value fails to compile until it is listed), and each offered value parses there.
 #[test]
 fn the_catalog_offers_every_named_value_and_each_parses() {
-    use ullt::case::{CoreModel, Planform, ProbeSpacingSpec, WakeKind};
+    use ullt::case::{CoreModel, FreeWakeMethod, Planform, ProbeSpacingSpec, WakeKind};
     let c = catalog();
     let offered = |path: &str| -> Vec<Value> { c.choices[path].iter().map(|(v, _)| v.clone()).collect() };
     let has = |path: &str, v: Value| assert!(offered(path).contains(&v), "{path} offers {v}");
     for k in [WakeKind::Prescribed, WakeKind::Free] {
         match k {
             WakeKind::Prescribed | WakeKind::Free => has("solver.wake", serde_json::to_value(k).unwrap()),
+        }
+    }
+    for m in [FreeWakeMethod::TimeMarching, FreeWakeMethod::Relaxation] {
+        match m {
+            FreeWakeMethod::TimeMarching | FreeWakeMethod::Relaxation => {
+                has("solver.free_wake_method", serde_json::to_value(m).unwrap())
+            }
         }
     }
     for m in [CoreModel::None, CoreModel::Rankine, CoreModel::Vatistas, CoreModel::LambOseen] {
@@ -323,6 +330,9 @@ fn the_catalog_offers_every_named_value_and_each_parses() {
             *slot(&mut case, path) = v.clone();
             if *path == "solver.core_model" && v == "none" {
                 case["solver"]["core_radius_chords"] = json!(0.0);
+            }
+            if *path == "solver.free_wake_method" {
+                case["solver"]["wake"] = json!("free");
             }
             let errs: Vec<String> = match parse_case(&case.to_string()) {
                 Ok(_) => Vec::new(),

@@ -255,6 +255,7 @@ pub fn catalog() -> Catalog {
         models: Model::ALL.into_iter().map(model_entry).collect(),
         choices: BTreeMap::from([
             ("solver.wake", choices_of(&WakeKind::CHOICES)),
+            ("solver.free_wake_method", choices_of(&FreeWakeMethod::CHOICES)),
             ("solver.core_model", choices_of(&CoreModel::CHOICES)),
             ("solver.probe_spacing", choices_of(&ProbeSpacingSpec::CHOICES)),
             ("wing.planform", choices_of(&Planform::CHOICES)),
@@ -338,6 +339,7 @@ fn rotor_defaults() -> BTreeMap<String, FieldDefault> {
     d.push(plain("solver.prescribed_wake", json!(crate::wake::model::DEFAULT_ROTOR_WAKE_SHAPE)));
     d.push(plain("solver.far_wake_coarsening", json!(DEFAULT_FAR_WAKE_COARSENING)));
     d.push(plain("solver.free_wake_revolutions", json!(DEFAULT_FREE_WAKE_REVOLUTIONS)));
+    d.push(plain("solver.free_wake_method", json!(FreeWakeMethod::TimeMarching)));
     d.push((
         "solver.free_wake_update_steps".into(),
         FieldDefault { value: json!(DEFAULT_FREE_WAKE_UPDATE_DEG), scale: None, unit: Some("deg") },

@@ -230,6 +230,11 @@ pub struct RotorModelResult {
     /// absent for every other wake.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wake_relaxation_rms_r: Option<Box<Vec<f64>>>,
+    /// The relaxed free wake's relaxations per update of the loads (the run stops once
+    /// every move of the last update is below 1e-4 and the thrust has settled); absent for
+    /// every other wake.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wake_relaxations_per_update: Option<u32>,
     /// The closest pass of another blade's tip vortex to the lifting line at the last step
     /// (lifting lines on a rotor of two or more blades; absent otherwise). Nearer than
     /// about a chord, a lifting line over-reacts to it (see the README, *Hover wakes*).

@@ -142,12 +142,20 @@ impl WakeKind {
 pub enum FreeWakeMethod {
     /// The wake's geometry in the blade's frame relaxed to its fixed point, with a rolled-up
     /// far wake (`wake::model::RelaxedWake`): a rotor in steady hover or axial flight (no
-    /// pitch or flap harmonics). Experimental: it does not converge yet (README, *The
-    /// relaxed free wake*).
+    /// pitch or flap harmonics). Opt-in: it converges on `bo105-hover` in 12 revolutions
+    /// (README, *The relaxed free wake*), not yet on every rotor.
     Relaxation,
     /// Every node marched in time with the local flow from rest (`wake::model::FreeWake`):
     /// the default; transients, harmonic motions and wings.
     TimeMarching,
+}
+
+impl FreeWakeMethod {
+    /// Every method, with its label, in the order the page offers them.
+    pub const CHOICES: [(FreeWakeMethod, &'static str); 2] = [
+        (FreeWakeMethod::TimeMarching, "time-marching (from rest)"),
+        (FreeWakeMethod::Relaxation, "relaxation (steady hover or axial flight)"),
+    ];
 }
 
 /// The shape of a rotor's prescribed wake, by its name: one of the wake layer's shapes

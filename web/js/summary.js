@@ -75,6 +75,10 @@ export function summaryRows(run) {
       row(`Thrust ${n}/rev phase (deg)`, `thrust_${n}p_phase_deg`, (r) => h(r)?.thrust_phase_deg, "angle");
     }
     row("Wake convergence", "convergence", (r) => convergenceText(r.convergence), null);
+    // The relaxed free wake's own convergence: the largest RMS node move of its last update.
+    if (Object.values(run.results ?? {}).some((r) => r?.wake_relaxation_rms_r?.length)) {
+      row("Free-wake node move, last update (R)", "wake_relaxation_move", (r) => relaxationText(r.wake_relaxation_rms_r, r.wake_relaxations_per_update), null);
+    }
     row("Thrust range, last rev", "thrust_range_n", (r) => lastRevolutionRange(r, run.caseObj), "load", "N");
   } else {
     row("Mean CL (last quarter)", "mean_cl_last_quarter", (r) => r.mean_cl_last_quarter, "coefficient");
@@ -129,6 +133,16 @@ export function convergenceText(c) {
   if (change === null || change === undefined) return `${revs} rev: too short to tell`;
   const pct = `${formatQuantity(100 * change, "percent")}%/rev`;
   return c.converged ? `converged after ${revs} rev (${pct})` : `still changing ${pct} after ${revs} rev`;
+}
+
+/**
+ * "7.4e-5" from a relaxed free wake's RMS node moves over R, one per relaxation,
+ * `perUpdate` of them per update of the loads: the largest of the last update's, which the
+ * engine's stop compares with its node tolerance (1e-4 R: README, *The relaxed free wake*).
+ */
+export function relaxationText(moves, perUpdate) {
+  if (!Array.isArray(moves) || moves.length === 0 || !(perUpdate > 0)) return undefined;
+  return Math.max(...moves.slice(-perUpdate)).toExponential(1);
 }
 
 /** One cell of a row for a result (`model` the data-model it is filed under). */

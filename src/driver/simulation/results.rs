@@ -9,6 +9,7 @@ use super::Simulation;
 use crate::case::result::{Convergence, RevolutionMeans, RotorModelResult, SpanMeans, SpanSample, WingModelResult};
 use crate::driver::coefficients::{coefficients, RotorScales};
 use crate::rotor::Rotor;
+use crate::wake::model::INNER_ITERATIONS;
 use crate::solver::LiftingSystem;
 use crate::wing::Wing;
 use std::f64::consts::PI;
@@ -76,6 +77,7 @@ pub(super) fn rotor(sim: &Simulation, sys: &Rotor) -> RotorModelResult {
         span_mean_last_rev: span_means(sim, sys),
         wake_inflow_m_s: sim.engine.wake_inflow(),
         wake_shape_ct: (!shape_ct.is_empty()).then(|| Box::new(shape_ct)),
+        wake_relaxations_per_update: (!relaxation.is_empty()).then_some(INNER_ITERATIONS as u32),
         wake_relaxation_rms_r: (!relaxation.is_empty()).then(|| Box::new(relaxation)),
         closest_vortex_pass: sim.closest_vortex_pass().map(Box::new),
         convergence: Box::new(Convergence {

@@ -1,0 +1,43 @@
+//! The relaxed free wake on the page (issue 25 item 5): `bo105-hover` with the wake switched
+//! to free and the form's "Free wake method" set to relaxation, USLL alone, lightened
+//! (8 sections, 15°, 4 revolutions of wake, 2 free, 6 revolutions). The case the form makes
+//! carries `solver.free_wake_method: "relaxation"`; the run ends with the relaxation's
+//! node moves in the result (one per relaxation: 8 at the end of every revolution from the
+//! first), its wake drawn, and its thrust and torque histories equal to `ullt run`'s of the
+//! same case to the bit; the screenshot `relaxed-wake.png` is the wake view at the end.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import path from "node:path";
+import { canvasStats, fillField, formCaseJson, nativeRun, outDir, runFreeWake, sameBits, withPresetPage } from "./page_harness.mjs";
+
+test("the relaxed free wake runs on the page to the bits of the command line, its wake drawn", { timeout: 900_000 }, async () => {
+  await withPresetPage("bo105-hover", async (p) => {
+    await p.selectOption('.field[data-path="solver.wake"] select', "free");
+    await p.selectOption('.field[data-path="solver.free_wake_method"] select', "relaxation");
+    await fillField(p, "solver.free_wake_revolutions", "2");
+    const picked = JSON.parse(await formCaseJson(p)).solver;
+    assert.equal(picked.free_wake_method, "relaxation", "the form takes the method");
+    const { caseJson, run } = await runFreeWake(p, {
+      only: "usll",
+      size: { revolutions: "6", wakeRevolutions: "4", sections: "8", azimuthStepDeg: "15" },
+    });
+    const solver = JSON.parse(caseJson).solver;
+    assert.equal(solver.free_wake_method, "relaxation");
+    const moves = await p.evaluate(() => window.ulltPage.run.results.usll.wake_relaxation_rms_r);
+    assert.ok(Array.isArray(moves) && moves.length >= 8 && moves.length % 8 === 0, `relaxation moves: ${moves?.length}`);
+    assert.ok(moves.every((m) => Number.isFinite(m) && m >= 0), "every move finite");
+    const nat = nativeRun(caseJson, "relaxed-wake").result.models.usll;
+    for (const h of ["thrust_n", "torque_nm"]) sameBits(run.hist.usll[h], nat[h], `usll ${h}`);
+    assert.deepEqual(moves, nat.wake_relaxation_rms_r, "the node moves are the command line's");
+    // The summary's row: the largest move of the last update.
+    const per = nat.wake_relaxations_per_update;
+    assert.ok(per >= 1, "the result says how many relaxations an update holds");
+    const shownMove = await p.locator('#summary-table tr[data-quantity="wake_relaxation_move"] td[data-model="usll"]').textContent();
+    assert.equal(shownMove, Math.max(...moves.slice(-per)).toExponential(1));
+    await p.waitForFunction(() => !document.querySelector("#wake-legend").hidden);
+    const { pixels, lit } = await canvasStats(p);
+    assert.ok(lit / pixels >= 0.01, `only ${((100 * lit) / pixels).toFixed(2)}% of the wake canvas drawn`);
+    await p.locator("#wake-host").screenshot({ path: path.join(outDir(), "relaxed-wake.png") });
+    assert.deepEqual(p.problems, []);
+  });
+});
