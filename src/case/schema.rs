@@ -142,7 +142,7 @@ impl WakeKind {
 pub enum FreeWakeMethod {
     /// The wake's geometry in the blade's frame relaxed to its fixed point, with a rolled-up
     /// far wake (`wake::model::RelaxedWake`): a rotor in steady hover or axial flight (no
-    /// pitch or flap harmonics). Opt-in: it converges on `bo105-hover` in 12 revolutions
+    /// pitch or flap harmonics). Opt-in: it converges on `bo105-hover` in 10 revolutions
     /// (README, *The relaxed free wake*), not yet on every rotor.
     Relaxation,
     /// Every node marched in time with the local flow from rest (`wake::model::FreeWake`):

@@ -396,12 +396,12 @@ fn relaxed(case: &Case) -> bool {
 
 /// The relaxed wake's own work beside a prescribed wake's (its kernels are built once per
 /// update, as a prescribed wake's once per revolution): every revolution
-/// [`INNER_ITERATIONS`] velocity evaluations by the tree code at its free nodes (a point
-/// per band and node age of [`FreeLayout`], [`ROOT_BANDS`] + 1 bands), from every blade's
-/// filaments: the near wake's rows whole, a filament per band and its rung between two
+/// [`INNER_ITERATIONS`] velocity evaluations by the tree code at its free nodes (the tip
+/// vortex's, one per node age of [`FreeLayout`]), from every blade's
+/// filaments ([`ROOT_BANDS`] + 1 bands): the near wake's rows whole, a filament per band and its rung between two
 /// nodes and in every chord of the far wake; the tree's work per target as a time-marched
 /// rotor free wake's ([`rotor_free_wake_density`]) at the density of the free vortices'
-/// age step. `bo105-hover` (12 revolutions run): 16.8 s estimated against 18.7 s measured
+/// age step. `bo105-hover` (10 revolutions run): 6.2 s estimated against 8.7 s measured
 /// (README, *The relaxed free wake*).
 fn relaxation_work(est: &mut CostEstimate, case: &Case, z: &Sizes) {
     let Case::Rotor(c) = case else { return };
@@ -411,7 +411,8 @@ fn relaxation_work(est: &mut CostEstimate, case: &Case, z: &Sizes) {
     let layout = FreeLayout::new(spr, z.blades as u32, free_rows.min(z.rows), z.rows);
     let nodes = layout.ages.len() as f64;
     let far = (z.rows.saturating_sub(layout.free)) as f64 / layout.far_chord as f64;
-    let targets = bands * nodes;
+    // The tip vortex alone is free (the inboard bands lie on Landgrebe's sheet).
+    let targets = nodes;
     let sources = ((nodes + far) * 2.0 * bands + layout.near as f64 * (2.0 * n + 1.0)) * z.blades;
     let theta = c.solver.tree_theta.unwrap_or(DEFAULT_TREE_THETA);
     let node_steps_per_rev = spr * nodes / (layout.free - layout.near + 1) as f64;

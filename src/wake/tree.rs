@@ -72,8 +72,10 @@ impl TreeSettings {
 }
 
 /// Fewest points a thread of [`SegmentTree::velocity_many`] takes (below, one thread: a
-/// thread's start costs about as much as a few hundred tree walks).
-const MIN_POINTS_PER_THREAD: usize = 256;
+/// thread's start costs about as much as a few dozen walks of a small tree). The relaxed
+/// wake's 137 tip-vortex nodes of `bo105-hover` on two threads: 8.5 s against 9.9 s on one
+/// for the run (the same bits: every point's sum is the one-thread sum).
+const MIN_POINTS_PER_THREAD: usize = 64;
 
 /// Threads for [`SegmentTree::velocity_many`]: 0 (the default) is the machine's available
 /// parallelism, at most [`MAX_THREADS`]; set by [`set_threads`].

@@ -9,8 +9,8 @@ use super::Simulation;
 use crate::case::result::{Convergence, RevolutionMeans, RotorModelResult, SpanMeans, SpanSample, WingModelResult};
 use crate::driver::coefficients::{coefficients, RotorScales};
 use crate::rotor::Rotor;
-use crate::wake::model::INNER_ITERATIONS;
 use crate::solver::LiftingSystem;
+use crate::wake::model::INNER_ITERATIONS;
 use crate::wing::Wing;
 use std::f64::consts::PI;
 

@@ -52,6 +52,21 @@
 //! no length): Helmholtz's laws hold, and a far-wake row costs three filaments
 //! (`Segments::compacted`), not `2n + 1`. The same lattice, every node kept, carries it,
 //! so the blades' kernels, the wake view and the results read it as any other wake.
+//! (The inboard trailed vorticity rolls into [`ROOT_BANDS`] band vortices, not one root
+//! vortex: the constant's docs.)
+//!
+//! ## The inboard sheet
+//!
+//! Only the tip vortex is free. The inboard bands' vortices lie on Landgrebe's inboard
+//! sheet ([`super::SemiEmpiricalShape`]) at the rotor's present `C_T` (the last
+//! revolution's mean thrust), each from where its near wake ends, as the Maryland Free-Wake
+//! code prescribes its inboard sheet and frees its tip vortices (`farwake.f`, the loop
+//! over `w = 1, nw − pw`, "initial prescribed inboard sheet"). Left free, the innermost
+//! band of `bo105-hover` converged too, to the same thrust (2645.2 N against 2646.7 N) in
+//! 12 revolutions against 10, but it rose along the rotor's axis to 0.8 `R` above the disk
+//! (a vortex of the root's sign at 0.08 `R`, whose self-induction drives it up against the
+//! weak inflow inside the root cutout); and the tip vortex alone is a fifth of the nodes to
+//! evaluate (README, *The relaxed free wake*).
 //!
 //! ## Where it starts
 //!
@@ -223,6 +238,13 @@ impl RelaxedWake {
         }
     }
 
+    /// The rotor's thrust coefficient `T/(ρ A (ΩR)²)` of the momentum inflow's thrust (the
+    /// start estimate, then the last revolution's mean).
+    fn thrust_coefficient(&self) -> f64 {
+        let m = &self.momentum;
+        m.thrust / (m.rho * m.area * self.rotor.tip_speed * self.rotor.tip_speed)
+    }
+
     /// The RMS move of the free nodes over `R` of every relaxation so far.
     pub fn changes(&self) -> &[f64] {
         &self.changes
@@ -258,7 +280,30 @@ impl RelaxedWake {
         let bands = self.bands(n);
         let near = self.near_rows(dt).min(ages);
         let (mut rows, ends) = near_wake_rows(te, gammas, &bands, near, self.near_velocity() * dt);
-        let shape = SemiEmpirical::Landgrebe.shape(self.start_ct, &self.rotor, self.axis);
+        for points in self.laid_bands(te, &bands, &ends, near, ages, dt, self.start_ct) {
+            rows.push(band_row(n, &bands, &points));
+        }
+        let drift = self.freestream * dt;
+        WakeTable { rows, drift: vec![drift; n] }
+    }
+
+    /// Each band's vortex on Landgrebe's shape at `ct` for the ages `near + 1..=ages` (the
+    /// tip vortex for the tip band, the sheet's filament from the band's node nearest its
+    /// centroid for the others), moved to start at the band's near-wake end `ends`; `te` in
+    /// the table's frame.
+    #[allow(clippy::too_many_arguments)]
+    fn laid_bands(
+        &self,
+        te: &[DVec3],
+        bands: &[Range<usize>],
+        ends: &[DVec3],
+        near: usize,
+        ages: usize,
+        dt: f64,
+        ct: f64,
+    ) -> Vec<Vec<DVec3>> {
+        let n = te.len();
+        let shape = SemiEmpirical::Landgrebe.shape(ct, &self.rotor, self.axis);
         let mut laid = vec![DVec3::ZERO; n];
         let lay = |a: usize, out: &mut [DVec3]| {
             let age = a as f64 * dt;
@@ -267,7 +312,7 @@ impl RelaxedWake {
         // Each band follows the node of its band nearest its centroid (the tip band the tip).
         let nodes: Vec<usize> = bands
             .iter()
-            .zip(&ends)
+            .zip(ends)
             .enumerate()
             .map(|(b, (band, end))| {
                 if b + 1 == bands.len() {
@@ -285,14 +330,13 @@ impl RelaxedWake {
             })
             .collect();
         lay(near, &mut laid);
-        let offset: Vec<DVec3> = nodes.iter().zip(&ends).map(|(&k, e)| *e - laid[k]).collect();
-        for a in near + 1..=ages {
-            lay(a, &mut laid);
-            let points: Vec<DVec3> = nodes.iter().zip(&offset).map(|(&k, o)| laid[k] + *o).collect();
-            rows.push(band_row(n, &bands, &points));
-        }
-        let drift = self.freestream * dt;
-        WakeTable { rows, drift: vec![drift; n] }
+        let offset: Vec<DVec3> = nodes.iter().zip(ends).map(|(&k, e)| *e - laid[k]).collect();
+        (near + 1..=ages)
+            .map(|a| {
+                lay(a, &mut laid);
+                nodes.iter().zip(&offset).map(|(&k, o)| laid[k] + *o).collect()
+            })
+            .collect()
     }
 
     /// The near wake's velocity in the frame of release: the freestream and the momentum
@@ -334,10 +378,14 @@ impl RelaxedWake {
         let nb = bands.len();
         // The free vortices at their own age step (Bagai & Leishman's unequal azimuth and
         // wake-age steps, [`FreeLayout`]): each band's vortex once per node.
-        let mut points = Vec::with_capacity(nb * ages.len());
+        // Only the tip vortex is free; the inboard bands lie on Landgrebe's sheet at the
+        // rotor's present `C_T` (the module docs, *The inboard sheet*).
+        let free_bands = nb - 1..nb;
+        let nf = free_bands.len();
+        let mut points = Vec::with_capacity(nf * ages.len());
         for &a in ages {
             let row = &now.rows[a - 1].pos;
-            points.extend(bands.iter().map(|band| row[band.start]));
+            points.extend(bands[free_bands.clone()].iter().map(|band| row[band.start]));
         }
         let merging = layout.merging();
         let induced = field.velocities_merged(&now, &points, merging);
@@ -345,7 +393,7 @@ impl RelaxedWake {
         // the age step, linear in age.
         let at_node = |j: usize, b: usize| {
             let (s, c) = compose(self.turns[ages[j]], (sf, cf));
-            turned(induced[nb * j + b], (-s, c)) + self.freestream
+            turned(induced[nf * j + b - free_bands.start], (-s, c)) + self.freestream
         };
         let velocity = |a: usize, b: usize| {
             let j = layout.node_at_or_before(a);
@@ -356,15 +404,32 @@ impl RelaxedWake {
             at_node(j, b) * (1.0 - f) + at_node(j + 1, b) * f
         };
         let (mut y, mut x) = near_wake_rows(&te_table, &gammas, &bands, near, self.near_velocity() * dt);
-        let drift: Vec<DVec3> = (0..nb).map(|b| self.axis * self.axis.dot(velocity(free, b)) * dt).collect();
+        let sheet = self.laid_bands(&te_table, &bands, &x, near, rows, dt, self.thrust_coefficient());
+        // Past the table's last row each band drifts on: the tip vortex with the axial part
+        // of its oldest free node's velocity, the sheet as its last step.
+        let drift: Vec<DVec3> = (0..nb)
+            .map(|b| match (free_bands.contains(&b), &sheet[..]) {
+                (true, _) => self.axis * self.axis.dot(velocity(free, b)) * dt,
+                (false, [.., before, last]) => last[b] - before[b],
+                (false, _) => self.near_velocity() * dt,
+            })
+            .collect();
         for a in near..rows {
             for (b, xb) in x.iter_mut().enumerate() {
-                *xb += if a < free { (velocity(a, b) + velocity(a + 1, b)) * (0.5 * dt) } else { drift[b] };
+                *xb = if !free_bands.contains(&b) {
+                    sheet[a - near][b]
+                } else if a < free {
+                    *xb + (velocity(a, b) + velocity(a + 1, b)) * (0.5 * dt)
+                } else {
+                    *xb + drift[b]
+                };
             }
             y.push(band_row(n, &bands, &x));
         }
         // Relax, and measure the move of the free nodes (each band once per age).
-        let free_node = |a: usize, k: usize| (near..=free).contains(&a) && bands.iter().any(|band| band.start == k);
+        let free_node = |a: usize, k: usize| {
+            (near..=free).contains(&a) && bands[free_bands.clone()].iter().any(|band| band.start == k)
+        };
         let (mut sum, mut count) = (0.0, 0usize);
         for (a, row) in y.iter_mut().enumerate().skip(1) {
             for (k, p) in row.iter_mut().enumerate() {
