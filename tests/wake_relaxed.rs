@@ -15,7 +15,7 @@
 //!   stays finite, relaxes `INNER_ITERATIONS` times at the end of every revolution, keeps
 //!   its wake below the disk, and its mean thrust is within 25% of the momentum helix's on
 //!   the same lattice (a sanity band, not an accuracy claim: at full size the two differ
-//!   by 3%, README *The relaxed free wake*).
+//!   by 1.6%, README *The relaxed free wake*).
 
 mod common;
 use common::*;
