@@ -20,8 +20,9 @@
 // NACA 0012 by XFLR5 at Re 1e6, Ncrit 6 (the file of the shipped naca0012-xflr5-re1e6;
 // Caradonna-Tung's 0.75 R Re is 1.5e6). C_P at the measured C_T: each model's C_P interpolated linearly in C_T
 // between its sweep points.
-// Usage: node pkg-config/validate-hover.mjs [--quick] [--uvlm]   (after `cargo build
-// --release`; --quick: 2 and 4 blades of Knight & Hefner only; --uvlm: instead, the lifting
+// Usage: node pkg-config/validate-hover.mjs [--quick] [--free] [--uvlm]   (after `cargo build
+// --release`; --quick: 2 and 4 blades of Knight & Hefner only; --free: the helix and the
+// relaxed free wake instead of the three prescribed wakes; --uvlm: instead, the lifting
 // surface beside LL and USLL on each wake at 4, 8 and 12° (Knight & Hefner 2 and 4 blades,
 // Caradonna & Tung, bo105-hover))
 // Timings are not measured here (see `ullt bench`).
@@ -46,8 +47,10 @@ const ullt = (...args) => {
 const MODELS = ["usll", "ll", "bemt"];
 /** The presets' revolution cap (bo105-hover's solver settings, which every case here takes). */
 const REVOLUTIONS = 30;
-const WAKES = ["helix", "landgrebe", "kocurek-tangler"];
 const quick = process.argv.includes("--quick");
+// --free: the helix beside the relaxed free wake (`solver.wake` "free",
+// `free_wake_method` "relaxation") instead of the semi-empirical shapes.
+const WAKES = process.argv.includes("--free") ? ["helix", "free"] : ["helix", "landgrebe", "kocurek-tangler"];
 const uvlm = process.argv.includes("--uvlm");
 let n = 0;
 const caseFile = (c) => {
@@ -91,11 +94,12 @@ function sweepWakes(c, collectives) {
   const out = {};
   let bemt = null;
   for (const w of WAKES) {
-    c.solver.prescribed_wake = w;
+    if (w === "free") Object.assign(c.solver, { wake: "free", free_wake_method: "relaxation" });
+    else Object.assign(c.solver, { wake: "prescribed", prescribed_wake: w });
     // BEMT has no wake: it runs once, on the helix, and its column repeats.
     const models = bemt ? MODELS.filter((m) => m !== "bemt") : MODELS;
     const points = JSON.parse(
-      ullt("sweep", caseFile(c), "--vary", `collective_deg=${collectives.join(",")}`, "--models", models.join(","))
+      ullt("sweep", caseFile(c), "--vary", `collective_deg=${collectives.join(",")}`, "--models", models.join(","), ...(w === "free" ? ["--force"] : []))
     ).points;
     out[w] = Object.fromEntries(models.map((m) => [m, points.map((p) => p.models[m])]));
     bemt ??= out[w].bemt;
