@@ -218,7 +218,7 @@ impl RelaxedWake {
         rotor: LandgrebeRotor,
         free_rows: usize,
     ) -> Self {
-        let start_ct = momentum.thrust / (momentum.rho * momentum.area * rotor.tip_speed * rotor.tip_speed);
+        let start_ct = thrust_coefficient(&momentum, &rotor);
         Self {
             freestream,
             axis,
@@ -236,13 +236,6 @@ impl RelaxedWake {
             renew: false,
             changes: Vec::new(),
         }
-    }
-
-    /// The rotor's thrust coefficient `T/(ρ A (ΩR)²)` of the momentum inflow's thrust (the
-    /// start estimate, then the last revolution's mean).
-    fn thrust_coefficient(&self) -> f64 {
-        let m = &self.momentum;
-        m.thrust / (m.rho * m.area * self.rotor.tip_speed * self.rotor.tip_speed)
     }
 
     /// The RMS move of the free nodes over `R` of every relaxation so far.
@@ -380,56 +373,51 @@ impl RelaxedWake {
         // wake-age steps, [`FreeLayout`]): each band's vortex once per node.
         // Only the tip vortex is free; the inboard bands lie on Landgrebe's sheet at the
         // rotor's present `C_T` (the module docs, *The inboard sheet*).
-        let free_bands = nb - 1..nb;
-        let nf = free_bands.len();
-        let mut points = Vec::with_capacity(nf * ages.len());
-        for &a in ages {
-            let row = &now.rows[a - 1].pos;
-            points.extend(bands[free_bands.clone()].iter().map(|band| row[band.start]));
-        }
+        let tip = nb - 1;
+        let tip_node = bands[tip].start;
+        let points: Vec<DVec3> = ages.iter().map(|&a| now.rows[a - 1].pos[tip_node]).collect();
         let merging = layout.merging();
         let induced = field.velocities_merged(&now, &points, merging);
         // Each free node's velocity back in the frame of its release; between two nodes of
         // the age step, linear in age.
-        let at_node = |j: usize, b: usize| {
+        let at_node = |j: usize| {
             let (s, c) = compose(self.turns[ages[j]], (sf, cf));
-            turned(induced[nf * j + b - free_bands.start], (-s, c)) + self.freestream
+            turned(induced[j], (-s, c)) + self.freestream
         };
-        let velocity = |a: usize, b: usize| {
+        let velocity = |a: usize| {
             let j = layout.node_at_or_before(a);
             if ages[j] == a || j + 1 == ages.len() {
-                return at_node(j, b);
+                return at_node(j);
             }
             let f = (a - ages[j]) as f64 / (ages[j + 1] - ages[j]) as f64;
-            at_node(j, b) * (1.0 - f) + at_node(j + 1, b) * f
+            at_node(j) * (1.0 - f) + at_node(j + 1) * f
         };
         let (mut y, mut x) = near_wake_rows(&te_table, &gammas, &bands, near, self.near_velocity() * dt);
-        let sheet = self.laid_bands(&te_table, &bands, &x, near, rows, dt, self.thrust_coefficient());
+        let sheet =
+            self.laid_bands(&te_table, &bands, &x, near, rows, dt, thrust_coefficient(&self.momentum, &self.rotor));
         // Past the table's last row each band drifts on: the tip vortex with the axial part
         // of its oldest free node's velocity, the sheet as its last step.
         let drift: Vec<DVec3> = (0..nb)
-            .map(|b| match (free_bands.contains(&b), &sheet[..]) {
-                (true, _) => self.axis * self.axis.dot(velocity(free, b)) * dt,
+            .map(|b| match (b == tip, &sheet[..]) {
+                (true, _) => self.axis * self.axis.dot(velocity(free)) * dt,
                 (false, [.., before, last]) => last[b] - before[b],
                 (false, _) => self.near_velocity() * dt,
             })
             .collect();
         for a in near..rows {
             for (b, xb) in x.iter_mut().enumerate() {
-                *xb = if !free_bands.contains(&b) {
+                *xb = if b != tip {
                     sheet[a - near][b]
                 } else if a < free {
-                    *xb + (velocity(a, b) + velocity(a + 1, b)) * (0.5 * dt)
+                    *xb + (velocity(a) + velocity(a + 1)) * (0.5 * dt)
                 } else {
                     *xb + drift[b]
                 };
             }
             y.push(band_row(n, &bands, &x));
         }
-        // Relax, and measure the move of the free nodes (each band once per age).
-        let free_node = |a: usize, k: usize| {
-            (near..=free).contains(&a) && bands[free_bands.clone()].iter().any(|band| band.start == k)
-        };
+        // Relax, and measure the move of the free nodes (the tip vortex's, once per age).
+        let free_node = |a: usize, k: usize| (near..=free).contains(&a) && k == tip_node;
         let (mut sum, mut count) = (0.0, 0usize);
         for (a, row) in y.iter_mut().enumerate().skip(1) {
             for (k, p) in row.iter_mut().enumerate() {
@@ -455,6 +443,12 @@ impl RelaxedWake {
             self.turns.push((libm::sin(angle), libm::cos(angle)));
         }
     }
+}
+
+/// The rotor's thrust coefficient `T/(ρ A (ΩR)²)` of the momentum inflow's thrust (the
+/// start estimate, then the last revolution's mean).
+fn thrust_coefficient(m: &MomentumInflow, rotor: &LandgrebeRotor) -> f64 {
+    m.thrust / (m.rho * m.area * rotor.tip_speed * rotor.tip_speed)
 }
 
 /// The bands of span nodes (`0..nodes`) that each roll up into one vortex: the tip band,
