@@ -8,11 +8,13 @@
 //! shapes (`solver.prescribed_wake: "landgrebe"` and `"kocurek-tangler"`, re-laid every
 //! revolution from the rotor's `C_T`) are checked alike, and so is a wake sampling that
 //! keeps the shed filaments of one blade class only (`WakeSampling::own_shed`,
-//! `other_shed`: blade 0's own, or the other blades').
+//! `other_shed`: blade 0's own, or the other blades'). So is the relaxed free wake, whose
+//! far rows lay every trailed filament of a band on one line (the kernels evaluate each
+//! distinct filament once and skip the zero rows of a column: both exact).
 
 mod common;
 use common::*;
-use ullt::case::{Case, Model, PrescribedShape, RotorCase};
+use ullt::case::{Case, FreeWakeMethod, Model, PrescribedShape, RotorCase, WakeKind};
 use ullt::driver::{setup, Simulation};
 use ullt::rotor::Rotor;
 use ullt::solver::{Influence, LiftingSystem, SectionModel, Solver, WakeSampling};
@@ -46,6 +48,21 @@ fn small_kocurek_tangler(name: &str) -> Case {
     small_shaped(name, "kocurek-tangler")
 }
 
+/// The rotor of `name`, shrunk, on the relaxed free wake (its bands rolled up from the
+/// near wake's end: most far-wake filaments coincide). The wake's velocities are summed
+/// exactly (`tree_theta` 0): the tree code's choice to open a cell or not is a step in
+/// the nodes' places, and a rounding's difference between the two paths flipped one at
+/// the third update (bo105-hover: thrust 1.2e-6 apart from there on, the samples on one
+/// geometry still 1e-13).
+fn small_relaxed(name: &str) -> Case {
+    let Case::Rotor(mut c) = small_rotor(name) else { unreachable!() };
+    c.solver.wake = WakeKind::Free;
+    c.solver.free_wake_method = Some(FreeWakeMethod::Relaxation);
+    c.solver.free_wake_revolutions = Some(2.0);
+    c.solver.tree_theta = Some(0.0);
+    Case::Rotor(c)
+}
+
 #[test]
 fn kernel_samples_equal_direct_sums() {
     for (name, case) in [
@@ -55,6 +72,8 @@ fn kernel_samples_equal_direct_sums() {
         ("proprotor-axial landgrebe", small_landgrebe("proprotor-axial")),
         ("bo105-pitch-2p kocurek-tangler", small_kocurek_tangler("bo105-pitch-2p")),
         ("proprotor-axial kocurek-tangler", small_kocurek_tangler("proprotor-axial")),
+        ("bo105-hover relaxed", small_relaxed("bo105-hover")),
+        ("proprotor-axial relaxed", small_relaxed("proprotor-axial")),
     ] {
         for model in [Model::Usll, Model::Ll] {
             let mut sim = Simulation::new(&case, model).unwrap();
@@ -84,7 +103,13 @@ fn kernel_runs_equal_direct_runs() {
     let mut wing = wing_preset("wing-heave");
     wing.solver.sections = 16;
     wing.solver.steps = Some(120);
-    for case in [rotor, small_landgrebe("bo105-pitch-2p"), small_kocurek_tangler("bo105-pitch-2p"), Case::Wing(wing)] {
+    for case in [
+        rotor,
+        small_landgrebe("bo105-pitch-2p"),
+        small_kocurek_tangler("bo105-pitch-2p"),
+        small_relaxed("bo105-hover"),
+        Case::Wing(wing),
+    ] {
         for model in [Model::Usll, Model::Ll] {
             let mut fast = Simulation::new(&case, model).unwrap();
             let mut slow = Simulation::new(&case, model).unwrap();

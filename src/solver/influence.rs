@@ -149,6 +149,44 @@ pub(super) fn less_planar_shed(at: &LineProbes, lines: &[ShedLine], dt: f64, w: 
 /// sampled as a trailed filament (`shed = false`) or a shed one. The influence kernels are
 /// built from these columns.
 pub(super) fn sample_each(at: &LineProbes, segs: &Segments, shed: bool) -> Vec<f64> {
+    let Some((distinct, of)) = distinct_runs(segs) else {
+        return sample_each_direct(at, segs, shed);
+    };
+    // A column depends on its own filament only, so equal filaments have equal columns.
+    let np = at.sections() * at.xi.len();
+    let cols = sample_each_direct(at, &distinct, shed);
+    let mut out = Vec::with_capacity(segs.len() * np);
+    for &d in &of {
+        out.extend_from_slice(&cols[d * np..(d + 1) * np]);
+    }
+    out
+}
+
+/// The filaments of `segs` with every run of consecutive equal ones (both ends, the
+/// circulation and the core radius) kept once, and for each filament the index of its
+/// run; `None` when no two neighbours are equal. A rolled-up wake's far rows lay every
+/// trailed filament of a band on one line and the shed filaments inside a band at one
+/// point (the relaxed wake's bands, `crate::wake::model::RelaxedWake`): a row of `2n + 1`
+/// filaments has about ten distinct ones.
+fn distinct_runs(segs: &Segments) -> Option<(Segments, Vec<usize>)> {
+    let same_as_before = |s: usize| s > 0 && segs.get(s) == segs.get(s - 1);
+    if !(1..segs.len()).any(same_as_before) {
+        return None;
+    }
+    let mut distinct = Segments::with_capacity(segs.len());
+    let mut of = Vec::with_capacity(segs.len());
+    for s in 0..segs.len() {
+        if !same_as_before(s) {
+            let (a, b, g, rc) = segs.get(s);
+            distinct.push(a, b, g, rc);
+        }
+        of.push(distinct.len() - 1);
+    }
+    Some((distinct, of))
+}
+
+/// [`sample_each`] filament by filament, every one evaluated.
+fn sample_each_direct(at: &LineProbes, segs: &Segments, shed: bool) -> Vec<f64> {
     let (pose, nc) = (at.pose, at.xi.len());
     let np = at.sections() * nc;
     let far = at.far_field();

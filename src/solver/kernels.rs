@@ -41,6 +41,10 @@
 //!
 //! Cost per step: `Σ_b (n N_C) × n` multiply-adds (USLL `bo105-hover`: 279 groups × 120 ×
 //! 30 ≈ 1.0e6) against about 1.4e6 kernel evaluations of ~40 flops for the direct sums.
+//! On a rolled-up wake (the relaxed free wake's bands) the far groups' columns are zero
+//! but for a few rows ([`Kernel`]'s support) and their filaments coincide band by band
+//! (built once per distinct filament, [`super::influence::sample_each`]): both exact, and
+//! `bo105-hover`'s relaxed run takes about 0.6 of the time it took.
 
 use super::influence::{
     less_planar_shed, new_row_influence, sample_known, unit_shed_kernel, unit_trailed_kernel, with_near_panel,
@@ -61,15 +65,15 @@ pub struct Kernels {
     groups: Vec<Range<usize>>,
     /// Per group, `T_b`, `n` columns of `n N_C` (column `m`: unit ring strength at section
     /// `m`), for a model that samples no shed filament (the others keep `combined`).
-    trailed: Vec<Vec<f64>>,
+    trailed: Vec<Kernel>,
     /// `[S_te, S_0, S_1, …]` (`S_b` on the last row of group `b`), stored like `T_b`, for a
     /// model that samples shed filaments; empty otherwise.
-    shed: Vec<Vec<f64>>,
+    shed: Vec<Kernel>,
     /// For a model that samples shed filaments, per built group `b` the combined kernel
     /// `C_b = T_b + S_{b−1} − S_b` (`S_{−1}` = `S_te`; without `T_0` where the near panel
     /// is implicit): every filament that carries `G_b`, so that a step costs one product
     /// per group, not two (see [`Self::influence`]).
-    combined: Vec<Vec<f64>>,
+    combined: Vec<Kernel>,
     /// The new-row influence `a` (see [`new_row_influence`]).
     pub new_row: Vec<f64>,
     /// For a model with an implicit near wake ([`super::WakeSampling::implicit_near_wake`]): `a`
@@ -77,12 +81,42 @@ pub struct Kernels {
     pub near: Option<Vec<f64>>,
 }
 
-/// `w += K g` for a kernel stored column by column (`g.len()` columns of `w.len()`): the
-/// inner loop runs down a column into independent sums, which vectorizes without
-/// reordering any sum, so every target adds in the same order.
-fn add_product(kernel: &[f64], g: &[f64], w: &mut [f64]) {
-    for (column, &gm) in kernel.chunks_exact(w.len()).zip(g) {
-        for (wp, k) in w.iter_mut().zip(column) {
+/// A kernel stored column by column (`n` columns of `n N_C`), with the rows of each column
+/// outside which it is exactly zero.
+///
+/// A rolled-up wake's far rows (the relaxed wake's band vortices, every node of a band on
+/// one line) carry most of their columns as zeros: the unit ring strength at a section
+/// inside a band is two coincident trailed filaments of opposite sign and a shed filament
+/// of no length, so its column is zero but for its own section's probes (the planar
+/// image, [`unit_shed_kernel`]). The product skips the zeros.
+struct Kernel {
+    values: Vec<f64>,
+    support: Vec<Range<usize>>,
+}
+
+impl Kernel {
+    /// The kernel of `values` (columns of `rows` values), each column's support found.
+    fn new(values: Vec<f64>, rows: usize) -> Self {
+        let support = values
+            .chunks_exact(rows.max(1))
+            .map(|column| match column.iter().position(|&k| k != 0.0) {
+                Some(lo) => lo..rows - column.iter().rev().position(|&k| k != 0.0).unwrap_or(0),
+                None => 0..0,
+            })
+            .collect();
+        Kernel { values, support }
+    }
+}
+
+/// `w += K g` (`g.len()` columns of `w.len()`): the inner loop runs down a column into
+/// independent sums, which vectorizes without reordering any sum, so every target adds in
+/// the same order. The zeros outside a column's support are skipped: `w` starts at `+0`
+/// and never holds `−0` (a sum of finite values is `−0` only when both are), so adding
+/// `k g = ±0` leaves it unchanged, and the skip is exact.
+fn add_product(kernel: &Kernel, g: &[f64], w: &mut [f64]) {
+    let columns = kernel.values.chunks_exact(w.len()).zip(&kernel.support);
+    for ((column, support), &gm) in columns.zip(g) {
+        for (wp, k) in w[support.clone()].iter_mut().zip(&column[support.clone()]) {
             *wp += k * gm;
         }
     }
@@ -117,8 +151,12 @@ impl Kernels {
     /// Empty kernels of `rigid` for the blade sampled at `at`: the new-row influence and,
     /// for a model that samples shed filaments, the trailing edge's shed kernel.
     pub(super) fn new(at: &LineProbes, cores: &Cores, rigid: &RigidWake, dt: f64) -> Self {
-        let shed =
-            if at.sampling.samples_shed() { vec![unit_shed_kernel(at, cores, &at.pose.te, 0.0, dt)] } else { vec![] };
+        let shed = if at.sampling.samples_shed() {
+            let np = at.semichord.len() * at.xi.len();
+            vec![Kernel::new(unit_shed_kernel(at, cores, &at.pose.te, 0.0, dt), np)]
+        } else {
+            vec![]
+        };
         Kernels {
             epoch: rigid.epoch,
             groups: Vec::new(),
@@ -159,13 +197,13 @@ impl Kernels {
             if at.sampling.samples_shed() {
                 // T_b lives on in C_b only.
                 let s_end = unit_shed_kernel(at, &num.cores, &last, end as f64, dt);
-                let s_start = self.shed.last().expect("S_te is built first");
+                let s_start = &self.shed.last().expect("S_te is built first").values;
                 let with_t = !(start == 0 && at.sampling.implicit_near_wake);
                 let c = (0..t.len()).map(|i| if with_t { t[i] } else { 0.0 } + s_start[i] - s_end[i]).collect();
-                self.combined.push(c);
-                self.shed.push(s_end);
+                self.combined.push(Kernel::new(c, np));
+                self.shed.push(Kernel::new(s_end, np));
             } else {
-                self.trailed.push(t);
+                self.trailed.push(Kernel::new(t, np));
             }
             self.groups.push(start..end);
             std::mem::swap(&mut ahead, &mut last);
