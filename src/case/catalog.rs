@@ -340,6 +340,7 @@ fn rotor_defaults() -> BTreeMap<String, FieldDefault> {
     d.push(plain("solver.far_wake_coarsening", json!(DEFAULT_FAR_WAKE_COARSENING)));
     d.push(plain("solver.free_wake_revolutions", json!(DEFAULT_FREE_WAKE_REVOLUTIONS)));
     d.push(plain("solver.free_wake_method", json!(FreeWakeMethod::TimeMarching)));
+    d.push(plain("solver.free_wake_roll_up", json!(DEFAULT_FREE_WAKE_ROLL_UP)));
     d.push((
         "solver.free_wake_update_steps".into(),
         FieldDefault { value: json!(DEFAULT_FREE_WAKE_UPDATE_DEG), scale: None, unit: Some("deg") },

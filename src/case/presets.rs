@@ -167,6 +167,7 @@ fn rotor_solver(wake_revolutions: f64) -> SolverSettings {
         free_wake_revolutions: None,
         free_wake_rows: None,
         free_wake_method: None,
+        free_wake_roll_up: None,
         chordwise_panels: None,
         tree_theta: None,
         free_wake_update_steps: None,

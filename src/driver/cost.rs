@@ -163,13 +163,26 @@ pub fn estimate_json(case: &Case) -> Result<serde_json::Value, String> {
 /// kernel count. A rotor's free wake is then priced up by [`rotor_free_wake_density`]:
 /// the time per target grows with the resolution. Never more than the direct sum.
 fn tree_work(theta: f64, sources: f64, density: f64) -> f64 {
+    tree_work_bunched(theta, sources, density, FREE_WAKE_BUNCHING)
+}
+
+/// [`tree_work`] at a bunching of `bunching` times the helix's work per target.
+fn tree_work_bunched(theta: f64, sources: f64, density: f64, bunching: f64) -> f64 {
     const AT_QUARTER: f64 = 707.0 + 2.0 * 547.0;
     const MEASURED_SOURCES: f64 = 54_172.0;
     let depth = |n: f64| libm::log((n / TreeSettings::LEAF_SIZE as f64).max(2.0));
-    let w = FREE_WAKE_BUNCHING * density * AT_QUARTER * libm::pow(0.25 / theta, 2.3) * depth(sources)
-        / depth(MEASURED_SOURCES);
+    let w = bunching * density * AT_QUARTER * libm::pow(0.25 / theta, 2.3) * depth(sources) / depth(MEASURED_SOURCES);
     w.min(sources)
 }
+
+/// [`FREE_WAKE_BUNCHING`] for a rolled-up time-marched wake (`solver.free_wake_roll_up`):
+/// its far rows hold a filament per band, and the helix's work per target (1) fits
+/// `bo105-pitch-2p`, USLL, 5 revolutions, rolled up: 10 sections at 10° 3.1 s estimated
+/// against 4.5 s of CPU, 15 sections at 5° 14.0 s against 12.9 s; at the seed's 30 sections
+/// and 2.5° 109 s against 52 s (the blades' direct sums are priced filament by filament,
+/// where the coincident ones of a band cost as many and the shed ones of no length nearly
+/// nothing). A fit, not a law; on the safe side where it errs most.
+pub const ROLLED_UP_BUNCHING: f64 = 1.0;
 
 /// How much more a free wake's node costs the tree code than a helix's (see [`tree_work`]).
 pub const FREE_WAKE_BUNCHING: f64 = 5.0;
@@ -435,18 +448,48 @@ fn free_work(est: &mut CostEstimate, case: &Case, z: &Sizes, p: &Sampling) {
         Case::Wing(c) => c.solver.free_wake_rows.map_or(f64::INFINITY, f64::from),
     };
     let theta = s.tree_theta.unwrap_or(DEFAULT_TREE_THETA);
+    // A rolled-up wake bunches as a lattice of its bands would (its far rows carry a
+    // filament per band, whatever the sections).
     let density = match case {
+        Case::Rotor(c) if setup::free_wake_roll_up(c) => {
+            rotor_free_wake_density(ROOT_BANDS as f64 + 1.0, steps_per_rev as f64)
+        }
         Case::Rotor(_) => rotor_free_wake_density(n, steps_per_rev as f64),
         Case::Wing(_) => 1.0,
     };
     // Velocity evaluations every `update` steps.
     let update = setup::free_wake_update_steps(s, (steps_per_rev > 0).then_some(steps_per_rev)) as f64;
+    // A rolled-up wake (rotor, time marching): the near wake's rows whole, then a point
+    // per band at the free vortices' nodes ([`FreeLayout`]) as targets, and as sources a
+    // filament per band and a rung between two bands for each group of rows between two
+    // nodes (and each far-wake chord); each distinct point a target once.
+    let rolled = match case {
+        Case::Rotor(c) if setup::free_wake_roll_up(c) => Some(c.rotor.blades),
+        _ => None,
+    };
+    let bands = ROOT_BANDS as f64 + 1.0;
+    let counts = |r: f64| -> (f64, f64) {
+        let full = (r.min(free_rows) * (n + 1.0), r * (2.0 * n + 1.0));
+        let Some(blades) = rolled else { return full };
+        let (rows_now, free) = (r as usize, r.min(free_rows) as usize);
+        let layout = FreeLayout::new(steps_per_rev as f64, blades, free, rows_now);
+        if layout.free > free {
+            return full;
+        }
+        let near = layout.near as f64;
+        let far_groups = groups(rows_now, layout.merging()).len() as f64 - near;
+        (
+            (near - 1.0) * (n + 1.0) + layout.ages.len() as f64 * bands,
+            near * (2.0 * n + 1.0) + far_groups * (2.0 * bands - 1.0),
+        )
+    };
     // The wake grows a row a step up to `rows`; its free rows are the targets, every
     // filament of every blade a source; one step in `update` evaluates.
     let convect = sum_over_steps(z.steps, rows, |r| {
-        let targets = r.min(free_rows) * (n + 1.0);
-        let sources = (r * (2.0 * n + 1.0) + 3.0 * n) * blades;
-        targets * if theta > 0.0 { tree_work(theta, sources, density) } else { sources }
+        let (targets, filaments) = counts(r);
+        let sources = (filaments + 3.0 * n) * blades;
+        let bunching = if rolled.is_some() { ROLLED_UP_BUNCHING } else { FREE_WAKE_BUNCHING };
+        targets * if theta > 0.0 { tree_work_bunched(theta, sources, density, bunching) } else { sources }
     }) / update;
     est.direct_evaluations = z.steps as f64 * sample + convect;
     // The filaments of all blades, twice (the list and the tree's sorted copy), and the

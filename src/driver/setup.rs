@@ -6,8 +6,8 @@ use crate::case::polars::{shipped_polar, shipped_polar_set};
 use crate::case::{
     CoreModel as CaseCore, FreeWakeMethod, Model, Planform as CasePlanform, ProbeSpacingSpec, RotorCase, RotorSpec,
     SolverSettings, WakeKind, WingCase, COLLECTIVE_STATION_R, DEFAULT_CHORDWISE_PANELS, DEFAULT_FAR_WAKE_COARSENING,
-    DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_FREE_WAKE_UPDATE_DEG, DEFAULT_TREE_THETA, DEFAULT_TWIST_ZERO_STATION_R,
-    DEFAULT_WING_FREE_WAKE_UPDATE_STEPS,
+    DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_FREE_WAKE_ROLL_UP, DEFAULT_FREE_WAKE_UPDATE_DEG, DEFAULT_TREE_THETA,
+    DEFAULT_TWIST_ZERO_STATION_R, DEFAULT_WING_FREE_WAKE_UPDATE_STEPS,
 };
 use crate::motion::{Harmonic, Profile};
 use crate::rotor::{Rotor, RotorInput};
@@ -18,8 +18,8 @@ use crate::solver::{Influence, LiftingSystem, Numerics, SectionModel};
 use crate::wake::biot_savart::CoreModel;
 use crate::wake::lattice::{Cores, Merging, CORE_GROWTH_ALPHA};
 use crate::wake::model::{
-    peak_section, rotor_wake_shape, FreeWake, LandgrebeRotor, MomentumInflow, PrescribedWake, RelaxedWake,
-    RotorWakeInputs, WakeModel, DEFAULT_ROTOR_WAKE_SHAPE,
+    peak_section, rotor_wake_shape, FreeWake, LandgrebeRotor, MomentumInflow, PrescribedWake, RelaxedWake, RollUp,
+    RotorWakeInputs, WakeModel, DEFAULT_ROTOR_WAKE_SHAPE, ROOT_BANDS,
 };
 use crate::wake::tree::TreeSettings;
 use crate::wing::{Planform, Wing, WingInput};
@@ -328,18 +328,30 @@ pub fn rotor_wake_at(case: &RotorCase, rotor: &Rotor, steps_per_rev: usize, infl
                 )),
                 FreeWakeMethod::TimeMarching => {
                     let update = free_wake_update_steps(&case.solver, Some(steps_per_rev));
-                    Box::new(FreeWake::new(
-                        rotor.freestream(),
-                        rotor.axis(),
-                        rotor.omega,
-                        Some(momentum),
-                        free_rows,
-                        update,
-                    ))
+                    let roll_up = free_wake_roll_up(case).then(|| RollUp {
+                        peak_section: landgrebe_rotor(case, rotor).peak_section,
+                        root_bands: ROOT_BANDS,
+                        blades: case.rotor.blades,
+                    });
+                    Box::new(
+                        FreeWake::new(rotor.freestream(), rotor.axis(), rotor.omega, Some(momentum), free_rows, update)
+                            .with_roll_up(roll_up),
+                    )
                 }
             }
         }
     }
+}
+
+/// True when a rotor case's time-marched free wake rolls up beyond its near wake
+/// (`solver.free_wake_roll_up`, default [`DEFAULT_FREE_WAKE_ROLL_UP`]).
+pub fn free_wake_roll_up(case: &RotorCase) -> bool {
+    case.solver.free_wake_roll_up.unwrap_or(DEFAULT_FREE_WAKE_ROLL_UP)
+}
+
+/// The rows of a rolled-up wake's near wake at `steps_per_rev` ([`RollUp`]'s age).
+pub fn roll_up_rows(steps_per_rev: usize) -> usize {
+    RollUp::near_rows(std::f64::consts::TAU / steps_per_rev.max(1) as f64)
 }
 
 /// How a rotor case's free wake is solved: the case's `solver.free_wake_method`, else time

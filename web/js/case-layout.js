@@ -96,6 +96,7 @@ class Layout {
         this.select("solver.prescribed_wake", "Prescribed shape", wakeShapes().map((s) => [s.name, s.label]), { hint: `prescribed wake only. ${wakeShapes().map((s) => `${s.name}: ${s.description}`).join(". ")}` }),
         this.opt("number", "solver.convergence_tolerance", "Converge to", "ΔT/T per rev", { placeholder: "off", hint: "stop once two revolutions each change the mean thrust by less than this; Revolutions is then the cap" }),
         this.select("solver.free_wake_method", "Free wake method", choicesOf("solver.free_wake_method"), { hint: "free wake only. time-marching: every node marched with the local flow from rest (transients, harmonic motions); relaxation: the steady wake in the blade's frame solved as a fixed point (hover or axial flight, no harmonics; converges in seconds where marching takes hours)" }),
+        this.select("solver.free_wake_roll_up", "Free wake roll-up", [["true", "rolled up past 20° (a tip vortex, 4 inboard bands)"], ["false", "full lattice"]], { json: true, hint: "time-marched free wake only: each row past the near wake (20°) rolled into a tip vortex and four inboard band vortices, about 5 times quicker; the full lattice is the reference (the relaxation always rolls up)" }),
         this.opt("number", "solver.free_wake_revolutions", "Free wake length", "rev", { hint: "free wake: rows older than this are frozen (they descend with the mean axial velocity of the oldest free row)" }),
       );
     } else {

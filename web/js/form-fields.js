@@ -178,8 +178,9 @@ export const FIELD_KINDS = {
       for (const [v, t] of item.options) input.append(el("option", { value: v, text: t }));
       return input;
     },
-    set: (input, v) => { input.value = v ?? ""; },
-    get: (input, item) => (input.value === "" && item.optional ? { present: false } : { present: true, value: input.value }),
+    set: (input, v) => { input.value = v === undefined || v === null ? "" : String(v); },
+    // `item.json`: the options' values are JSON (true/false), not strings.
+    get: (input, item) => (input.value === "" && item.optional ? { present: false } : { present: true, value: item.json ? JSON.parse(input.value) : input.value }),
     event: "change",
   },
   bool: {

@@ -26,6 +26,7 @@ impl Checker {
         self.solver_rotor(&case.solver);
         self.surface_rotor(case);
         self.free_wake_method(case);
+        self.free_wake_roll_up(case);
         self.rotor_work(&case.solver);
     }
 
@@ -47,6 +48,27 @@ impl Checker {
                 "solver.free_wake_method",
                 name,
                 "relaxes a steady wake (hover, axial flight): with pitch or flap harmonics use \"time-marching\"",
+            );
+        }
+    }
+
+    /// `solver.free_wake_roll_up`: a time-marched free wake's setting (the relaxation always
+    /// rolls up).
+    fn free_wake_roll_up(&mut self, case: &RotorCase) {
+        let Some(v) = case.solver.free_wake_roll_up else {
+            return;
+        };
+        if case.solver.wake != WakeKind::Free {
+            self.err(
+                "solver.free_wake_roll_up",
+                v.to_string(),
+                "a free-wake setting: leave it out, or set solver.wake \"free\"",
+            );
+        } else if !v && case.solver.free_wake_method == Some(FreeWakeMethod::Relaxation) {
+            self.err(
+                "solver.free_wake_roll_up",
+                "false",
+                "the relaxation always rolls its far wake up: leave it out, or set free_wake_method \"time-marching\"",
             );
         }
     }

@@ -133,6 +133,13 @@ impl Checker {
         if s.free_wake_method.is_some() {
             self.err("solver.free_wake_method", "", "a rotor setting; a wing's free wake is marched in time");
         }
+        if let Some(v) = s.free_wake_roll_up {
+            self.err(
+                "solver.free_wake_roll_up",
+                v.to_string(),
+                "a rotor setting; a wing's free wake keeps its lattice",
+            );
+        }
         if let Some(v) = &s.prescribed_wake {
             self.err(
                 "solver.prescribed_wake",

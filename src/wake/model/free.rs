@@ -2,9 +2,12 @@
 //! system induces ([`InducedField`]), up to an age.
 
 use super::momentum::MomentumInflow;
+use super::relaxed::{bands, roll_up_point, FreeLayout};
+use super::semi_empirical::ROLL_UP_AGE;
 use super::{InducedField, Release, RigidWake, RotorWake, WakeModel};
-use crate::wake::lattice::WakeLattice;
+use crate::wake::lattice::{Merging, WakeLattice, WakeRow};
 use glam::DVec3;
+use std::ops::Range;
 
 /// A force-free wake: every node moves with the local flow, up to an age; older rows (the
 /// frozen far wake) move with the freestream plus the mean axial velocity of the oldest
@@ -29,6 +32,23 @@ use glam::DVec3;
 /// solve keeps its step, the wake's self-induced motion, which varies on the scale of a
 /// blade passage, is re-evaluated `k` times less often. The tree of every filament is
 /// built only at the evaluations, so both the tree work and the build shrink by `k`.
+///
+/// ## The rolled-up far wake
+///
+/// A rotor's wake may roll up ([`RollUp`]): the full lattice for the near-wake age
+/// ([`ROLL_UP_AGE`], 20°: the University of Maryland Free-Wake code's trailed near wake,
+/// M. Bhagwat 1998, `blade.f`, `dpn`), then, as the row reaches that age, each band of
+/// span nodes ([`bands`]: the tip vortex outboard of the split section, the inboard
+/// trailed vorticity in [`super::ROOT_BANDS`] bands) is rolled into one point, the band's
+/// centroid of trailed vorticity ([`roll_up_point`]; the nodes' last velocities and rates
+/// with the same weights, so the band's nodes move as one from there on). A far-wake row is
+/// then a one-panel ladder per band pair: the band vortices carry the net trailed
+/// circulation of their bands, the shed vorticity between two bands lies on their rung
+/// (the shed filaments inside a band have no length), so Helmholtz's laws hold. The tree
+/// sums one filament where a band's nodes coincide ([`super::InducedField`]'s sources are
+/// compacted) and the velocity is evaluated once per distinct node. The same lattice, every
+/// node kept, carries it, so the blades, the wake view and the results read it as any
+/// other wake.
 #[derive(Clone, Debug)]
 pub struct FreeWake {
     /// Freestream (m/s), inertial frame.
@@ -47,6 +67,81 @@ pub struct FreeWake {
     phase: usize,
     /// The frozen rows' velocity (m/s), from the last evaluation.
     frozen_velocity: DVec3,
+    /// The roll-up beyond the near wake (`None`: the full lattice, the reference).
+    pub roll_up: Option<RollUp>,
+}
+
+/// How a time-marched rotor wake rolls up ([`FreeWake`]'s docs).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RollUp {
+    /// The section whose circulation the tip vortex carries: the blade-element start's peak
+    /// ([`super::LandgrebeRotor::peak_section`], held for the run).
+    pub peak_section: usize,
+    /// The inboard bands.
+    pub root_bands: usize,
+    /// The rotor's blades (the first blade passage, [`FreeLayout`]).
+    pub blades: u32,
+}
+
+impl RollUp {
+    /// The rows of the near wake at an azimuth step of `step` (rad): [`ROLL_UP_AGE`] in
+    /// steps, at least one.
+    pub fn near_rows(step: f64) -> usize {
+        ((ROLL_UP_AGE / step).round() as usize).max(1)
+    }
+
+    /// The row index (newest first, after the release) that rolls up this step: the row
+    /// [`ROLL_UP_AGE`] old at a step of `dt` and a rotation rate `spin`.
+    fn row(spin: f64, dt: f64) -> usize {
+        Self::near_rows(spin.abs() * dt) - 1
+    }
+
+    /// The free vortices' layout of a wake of `rows` rows, its first `free` free, stepped
+    /// by `dt` at `spin` ([`FreeLayout`]); `None` while the wake is too short for one (the
+    /// near wake and a node beyond it).
+    fn layout(&self, spin: f64, dt: f64, free: usize, rows: usize) -> Option<FreeLayout> {
+        let steps_per_rev = std::f64::consts::TAU / (spin.abs() * dt);
+        let layout = FreeLayout::new(steps_per_rev, self.blades, free, rows);
+        (layout.free <= free && layout.near >= 1).then_some(layout)
+    }
+
+    /// Rolls `row`'s nodes into their bands' points (the type's docs).
+    pub fn apply(&self, row: &mut WakeRow) {
+        let n = row.pos.len();
+        for band in bands(n, self.peak_section, self.root_bands) {
+            let g = &row.gamma;
+            let roll = |v: &mut [DVec3], band: &Range<usize>| {
+                let c = roll_up_point(g, band, |k| v[k]);
+                v[band.clone()].iter_mut().for_each(|p| *p = c);
+            };
+            roll(&mut row.pos, &band);
+            if let Some(v) = row.vel_prev.as_mut() {
+                roll(v, &band);
+            }
+            if let Some(v) = row.rate.as_mut() {
+                roll(v, &band);
+            }
+        }
+    }
+}
+
+/// The velocities at `points` (of the filaments grouped by `merging`) with each run of
+/// equal consecutive points evaluated once (a rolled-up row's band nodes coincide): the
+/// same numbers as every point evaluated.
+fn velocities_once(field: &dyn InducedField, lattice: &WakeLattice, points: &[DVec3], merging: Merging) -> Vec<DVec3> {
+    let mut distinct: Vec<DVec3> = Vec::with_capacity(points.len());
+    let mut of = Vec::with_capacity(points.len());
+    for (i, p) in points.iter().enumerate() {
+        if i == 0 || points[i - 1] != *p {
+            distinct.push(*p);
+        }
+        of.push(distinct.len() - 1);
+    }
+    if distinct.len() == points.len() {
+        return field.velocities_merged(lattice, points, merging);
+    }
+    let v = field.velocities_merged(lattice, &distinct, merging);
+    of.into_iter().map(|d| v[d]).collect()
 }
 
 impl FreeWake {
@@ -69,26 +164,30 @@ impl FreeWake {
             update_steps: update_steps.max(1),
             phase: 0,
             frozen_velocity: freestream,
+            roll_up: None,
         }
+    }
+
+    /// The same wake, rolled up beyond the near wake as `roll_up` says.
+    pub fn with_roll_up(mut self, roll_up: Option<RollUp>) -> Self {
+        self.roll_up = roll_up;
+        self
     }
 
     /// Evaluates the induced velocity at every free node and sets each free row's rate
     /// (the type's docs) and the frozen rows' velocity.
-    fn evaluate(&mut self, lattice: &mut WakeLattice, field: &dyn InducedField) {
+    fn evaluate(&mut self, lattice: &mut WakeLattice, field: &dyn InducedField, dt: f64) {
         let u_inf = self.freestream;
         let free = self.free_rows.min(lattice.rows.len());
-        let points: Vec<DVec3> = lattice.rows.range(..free).flat_map(|row| row.pos.iter().copied()).collect();
-        let induced = field.velocities(lattice, &points);
+        let induced = self.induced(lattice, field, free, dt);
         self.frozen_velocity = u_inf;
-        let mut at = 0;
         for (i, row) in lattice.rows.iter_mut().enumerate() {
             if i >= free {
                 row.vel_prev = None;
                 row.rate = None;
                 continue;
             }
-            let v_ind = &induced[at..at + row.pos.len()];
-            at += row.pos.len();
+            let v_ind = &induced[i][..];
             let vel: Vec<DVec3> = v_ind.iter().map(|&v| u_inf + v).collect();
             let rate = match &row.vel_prev {
                 Some(prev) => vel.iter().zip(prev).map(|(v, vp)| *v * 1.5 - *vp * 0.5).collect(),
@@ -102,6 +201,52 @@ impl FreeWake {
             }
         }
     }
+
+    /// The induced velocity at every node of the first `free` rows, row by row. The full
+    /// lattice evaluates every node. A rolled-up wake evaluates the rows of its free
+    /// vortices' layout ([`FreeLayout`]: the near wake and the first blade passage and
+    /// [`super::FINE_MARGIN_DEG`] beyond row by row, then every [`super::FREE_AGE_STEP_DEG`]),
+    /// from the filaments merged between two of those rows, and takes the rows between two
+    /// linear in age, as the relaxed wake does; each distinct point once.
+    fn induced(&self, lattice: &WakeLattice, field: &dyn InducedField, free: usize, dt: f64) -> Vec<Vec<DVec3>> {
+        let layout = self.roll_up.as_ref().and_then(|r| r.layout(self.spin, dt, free, lattice.rows.len()));
+        let Some(layout) = layout else {
+            let points: Vec<DVec3> = lattice.rows.range(..free).flat_map(|row| row.pos.iter().copied()).collect();
+            let v = velocities_once(field, lattice, &points, Merging::NONE);
+            let mut at = 0;
+            return lattice
+                .rows
+                .range(..free)
+                .map(|row| {
+                    at += row.pos.len();
+                    v[at - row.pos.len()..at].to_vec()
+                })
+                .collect();
+        };
+        // Rows (index = age − 1) evaluated: the near wake's, then the layout's nodes.
+        let rows: Vec<usize> = (0..layout.near - 1).chain(layout.ages.iter().map(|a| a - 1)).collect();
+        let points: Vec<DVec3> = rows.iter().flat_map(|&i| lattice.rows[i].pos.iter().copied()).collect();
+        let v = velocities_once(field, lattice, &points, layout.merging());
+        let mut at_row = vec![None; free];
+        let mut at = 0;
+        for &i in &rows {
+            let n = lattice.rows[i].pos.len();
+            at_row[i] = Some(v[at..at + n].to_vec());
+            at += n;
+        }
+        (0..free)
+            .map(|i| match &at_row[i] {
+                Some(v) => v.clone(),
+                None => {
+                    let j = layout.node_at_or_before(i + 1);
+                    let (a0, a1) = (layout.ages[j], layout.ages[(j + 1).min(layout.ages.len() - 1)]);
+                    let (v0, v1) = (at_row[a0 - 1].as_ref().expect("a node"), at_row[a1 - 1].as_ref().expect("a node"));
+                    let f = if a1 > a0 { (i + 1 - a0) as f64 / (a1 - a0) as f64 } else { 0.0 };
+                    v0.iter().zip(v1).map(|(&x, &y)| x * (1.0 - f) + y * f).collect()
+                }
+            })
+            .collect()
+    }
 }
 
 impl WakeModel for FreeWake {
@@ -113,7 +258,7 @@ impl WakeModel for FreeWake {
         let dt = release.dt;
         let u_inf = self.freestream;
         if self.phase == 0 {
-            self.evaluate(lattice, field);
+            self.evaluate(lattice, field, dt);
         }
         self.phase = (self.phase + 1) % self.update_steps;
         let free = self.free_rows.min(lattice.rows.len());
@@ -140,6 +285,11 @@ impl WakeModel for FreeWake {
         if let Some(row) = lattice.rows.front_mut() {
             for p in row.pos.iter_mut() {
                 *p += u_inf * dt;
+            }
+        }
+        if let Some(roll_up) = &self.roll_up {
+            if let Some(row) = lattice.rows.get_mut(RollUp::row(self.spin, dt)) {
+                roll_up.apply(row);
             }
         }
     }

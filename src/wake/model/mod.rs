@@ -49,7 +49,7 @@ mod momentum;
 mod relaxed;
 mod semi_empirical;
 
-pub use free::FreeWake;
+pub use free::{FreeWake, RollUp};
 pub use helix::{PrescribedWake, RigidWake, WakeShape, WakeTable};
 pub use momentum::{momentum_inflow, MomentumInflow};
 pub use relaxed::{

@@ -464,6 +464,25 @@ pub fn bands(nodes: usize, peak: usize, root_bands: usize) -> Vec<Range<usize>> 
     out
 }
 
+/// Where the nodes of `band` roll up to: the centroid of `at(k)` weighted by the trailed
+/// circulation of the band's sign (rings of strengths `g`; Betz's roll-up centroid), the
+/// band's middle node where it trails none.
+pub fn roll_up_point(g: &[f64], band: &Range<usize>, at: impl Fn(usize) -> DVec3) -> DVec3 {
+    let total: f64 = band.clone().map(|k| trailed_strength(g, k)).sum();
+    let sign = if total < 0.0 { -1.0 } else { 1.0 };
+    let (mut c, mut w) = (DVec3::ZERO, 0.0);
+    for k in band.clone() {
+        let wk = (sign * trailed_strength(g, k)).max(0.0);
+        c += at(k) * wk;
+        w += wk;
+    }
+    if w > 0.0 {
+        c / w
+    } else {
+        at((band.start + band.end) / 2)
+    }
+}
+
 /// The band of node `k`.
 fn band_of(bands: &[Range<usize>], k: usize) -> usize {
     bands.iter().position(|b| b.contains(&k)).unwrap_or(bands.len() - 1)
@@ -497,24 +516,7 @@ pub fn near_wake_rows(
     let n = te.len();
     let carried = |k: usize, a: usize| te[k] + step * a as f64;
     let g = gammas[near.saturating_sub(1).min(gammas.len() - 1)];
-    let ends: Vec<DVec3> = bands
-        .iter()
-        .map(|band| {
-            let total: f64 = band.clone().map(|k| trailed_strength(g, k)).sum();
-            let sign = if total < 0.0 { -1.0 } else { 1.0 };
-            let (mut c, mut w) = (DVec3::ZERO, 0.0);
-            for k in band.clone() {
-                let wk = (sign * trailed_strength(g, k)).max(0.0);
-                c += carried(k, near) * wk;
-                w += wk;
-            }
-            if w > 0.0 {
-                c / w
-            } else {
-                carried((band.start + band.end) / 2, near)
-            }
-        })
-        .collect();
+    let ends: Vec<DVec3> = bands.iter().map(|band| roll_up_point(g, band, |k| carried(k, near))).collect();
     let mut rows = vec![te.to_vec()];
     for a in 1..=near {
         let f = a as f64 / near.max(1) as f64;
