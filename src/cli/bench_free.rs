@@ -11,9 +11,11 @@
 //!   mean thrust and 2/rev harmonic against the prescribed wake's (also started
 //!   impulsively); with `--quick`, USLL again on one thread and on all, for the threads'
 //!   gain in the same sitting;
-//! * the targets: ≤ 60 s natively per model.
+//! * the same rolled up beyond its near wake (`solver.free_wake_roll_up: true`);
+//! * `bo105-hover` with the relaxed free wake, USLL, to its convergence;
+//! * the targets: ≤ 60 s natively per model (the seed's case), ≤ 10 s (the relaxed hover).
 //!
-//! `--quick` shrinks both (10 sections, 10° steps): a smoke test, not the targets' cases.
+//! `--quick` shrinks all (10 sections, 10° steps): a smoke test, not the targets' cases.
 
 use super::bench::{delta, process_cpu_s, thread_cpu_s};
 use super::CliError;
@@ -73,6 +75,10 @@ pub fn run(quick: bool) -> Result<String, CliError> {
     let Case::Rotor(mut fig7) = preset("bo105-pitch-2p")? else { unreachable!() };
     shrink(&mut fig7);
     fig7_free_wake(&mut s, fig7, threads, quick)?;
+    // 3. The relaxed free wake of bo105-hover, to convergence.
+    let Case::Rotor(mut hover) = preset("bo105-hover")? else { unreachable!() };
+    shrink(&mut hover);
+    relaxed_line(&mut s, hover, quick)?;
     s.push_str(&format!(
         "  peak memory of the process: {} MB\n",
         peak_memory_mb().map_or("-".into(), |m| format!("{m:.0}"))
@@ -153,6 +159,17 @@ fn fig7_free_wake(
     for (m, pres) in [Model::Usll, Model::Ll].into_iter().zip(&prescribed) {
         free_wake_line(s, &case, m, pres, quick)?;
     }
+    // The same rolled up beyond its near wake (`solver.free_wake_roll_up`).
+    let mut rolled = fig7.clone();
+    rolled.solver.free_wake_roll_up = Some(true);
+    let rolled = Case::Rotor(rolled);
+    s.push_str(
+        "  rolled up (solver.free_wake_roll_up: true):
+",
+    );
+    for (m, pres) in [Model::Usll, Model::Ll].into_iter().zip(&prescribed) {
+        free_wake_line(s, &rolled, m, pres, quick)?;
+    }
     // The threads' gain, in the same sitting: USLL on one thread and on all (the quick
     // case only: at full size that is two more runs of many minutes).
     if threads > 1 && quick {
@@ -174,6 +191,41 @@ fn fig7_free_wake(
             walls[0] / walls[1]
         ));
     }
+    Ok(())
+}
+
+/// The speed target for `bo105-hover` with the relaxed free wake, USLL, to convergence (s).
+pub const TARGET_RELAXED_S: f64 = 10.0;
+
+/// `bo105-hover` (`hover`) with the relaxed free wake, USLL alone, to its convergence: wall
+/// and CPU time, the cost model's prediction, revolutions, the last update's node moves and
+/// the mean thrust.
+fn relaxed_line(s: &mut Table, mut hover: crate::case::RotorCase, quick: bool) -> Result<(), CliError> {
+    hover.solver.wake = WakeKind::Free;
+    hover.solver.free_wake_method = Some(crate::case::FreeWakeMethod::Relaxation);
+    hover.solver.models = vec![Model::Usll];
+    let case = Case::Rotor(hover.clone());
+    let predicted = crate::driver::cost::estimate(&case, Model::Usll).map(|e| e.seconds).unwrap_or(f64::NAN);
+    let mut sim = Simulation::new(&case, Model::Usll).map_err(CliError::usage)?;
+    let cpu0 = process_cpu_s();
+    let t0 = Instant::now();
+    sim.run().map_err(|e| CliError::failure(format!("usll stopped: {e}")))?;
+    let wall = t0.elapsed().as_secs_f64();
+    let cpu = delta(cpu0, process_cpu_s());
+    let r = rotor(sim.result())?;
+    let moves: &[f64] = r.wake_relaxation_rms_r.as_ref().map_or(&[], |v| v.as_slice());
+    let last =
+        moves.iter().rev().take(r.wake_relaxations_per_update.unwrap_or(1) as usize).fold(0.0f64, |m, &x| m.max(x));
+    s.push_str(&format!(
+        "\nbo105-hover, relaxed free wake ({} sections, {}°), usll to convergence: {wall:.1} s wall, {} s cpu (cost model, one core, at most {} revolutions: {predicted:.1} s) {}\n        {} revolutions, largest node move of the last update {last:.1e} R, mean thrust {:.1} N\n",
+        hover.solver.sections,
+        hover.solver.azimuth_step_deg.unwrap_or(0.0),
+        cpu.map_or("-".into(), |c| format!("{c:.1}")),
+        hover.solver.revolutions.unwrap_or(0.0),
+        if quick { "" } else { super::bench::verdict(wall <= TARGET_RELAXED_S) },
+        r.convergence.revolutions_run,
+        r.mean_last_rev.thrust_n,
+    ));
     Ok(())
 }
 
