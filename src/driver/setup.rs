@@ -349,11 +349,6 @@ pub fn free_wake_roll_up(case: &RotorCase) -> bool {
     case.solver.free_wake_roll_up.unwrap_or(DEFAULT_FREE_WAKE_ROLL_UP)
 }
 
-/// The rows of a rolled-up wake's near wake at `steps_per_rev` ([`RollUp`]'s age).
-pub fn roll_up_rows(steps_per_rev: usize) -> usize {
-    RollUp::near_rows(std::f64::consts::TAU / steps_per_rev.max(1) as f64)
-}
-
 /// How a rotor case's free wake is solved: the case's `solver.free_wake_method`, else time
 /// marching (the relaxation is opt-in while it does not converge: README, *The relaxed free
 /// wake*).

@@ -102,7 +102,7 @@ impl RollUp {
     fn layout(&self, spin: f64, dt: f64, free: usize, rows: usize) -> Option<FreeLayout> {
         let steps_per_rev = std::f64::consts::TAU / (spin.abs() * dt);
         let layout = FreeLayout::new(steps_per_rev, self.blades, free, rows);
-        (layout.free <= free && layout.near >= 1).then_some(layout)
+        (layout.free <= free).then_some(layout)
     }
 
     /// Rolls `row`'s nodes into their bands' points (the type's docs).
@@ -238,11 +238,9 @@ impl FreeWake {
             .map(|i| match &at_row[i] {
                 Some(v) => v.clone(),
                 None => {
-                    let j = layout.node_at_or_before(i + 1);
-                    let (a0, a1) = (layout.ages[j], layout.ages[(j + 1).min(layout.ages.len() - 1)]);
-                    let (v0, v1) = (at_row[a0 - 1].as_ref().expect("a node"), at_row[a1 - 1].as_ref().expect("a node"));
-                    let f = if a1 > a0 { (i + 1 - a0) as f64 / (a1 - a0) as f64 } else { 0.0 };
-                    v0.iter().zip(v1).map(|(&x, &y)| x * (1.0 - f) + y * f).collect()
+                    let (j, k, f) = layout.between(i + 1);
+                    let node = |j: usize| at_row[layout.ages[j] - 1].as_ref().expect("a node");
+                    node(j).iter().zip(node(k)).map(|(&x, &y)| x * (1.0 - f) + y * f).collect()
                 }
             })
             .collect()

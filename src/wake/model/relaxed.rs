@@ -166,6 +166,17 @@ impl FreeLayout {
         Merging { fine: self.fine, max: self.far_chord, uniform: Some((self.free, self.stride)) }
     }
 
+    /// The nodes about age `a` (`near..=free`) and the weight of the second: `(j, j + 1, f)`
+    /// with `ages[j] ≤ a < ages[j + 1]`, `f = (a − ages[j])/(ages[j + 1] − ages[j])`; at a
+    /// node or past the last one `(j, j, 0)`. A velocity between two nodes is linear in age.
+    pub fn between(&self, a: usize) -> (usize, usize, f64) {
+        let j = self.node_at_or_before(a);
+        if self.ages[j] == a || j + 1 == self.ages.len() {
+            return (j, j, 0.0);
+        }
+        (j, j + 1, (a - self.ages[j]) as f64 / (self.ages[j + 1] - self.ages[j]) as f64)
+    }
+
     /// The index in [`Self::ages`] of the last node at or before age `a` (`near..=free`).
     pub fn node_at_or_before(&self, a: usize) -> usize {
         let j = if a < self.fine { a - self.near } else { self.fine - self.near + (a - self.fine) / self.stride };
@@ -253,7 +264,7 @@ impl RelaxedWake {
 
     /// Rows of the near wake, over which a side rolls up: [`ROLL_UP_AGE`] in steps of `dt`.
     fn near_rows(&self, dt: f64) -> usize {
-        ((ROLL_UP_AGE / (self.spin.abs() * dt)).round() as usize).max(1)
+        super::RollUp::near_rows(self.spin.abs() * dt)
     }
 
     /// The bands of span nodes that each roll up into one vortex ([`bands`]).
@@ -384,13 +395,9 @@ impl RelaxedWake {
             let (s, c) = compose(self.turns[ages[j]], (sf, cf));
             turned(induced[j], (-s, c)) + self.freestream
         };
-        let velocity = |a: usize| {
-            let j = layout.node_at_or_before(a);
-            if ages[j] == a || j + 1 == ages.len() {
-                return at_node(j);
-            }
-            let f = (a - ages[j]) as f64 / (ages[j + 1] - ages[j]) as f64;
-            at_node(j) * (1.0 - f) + at_node(j + 1) * f
+        let velocity = |a: usize| match layout.between(a) {
+            (j, _, 0.0) => at_node(j),
+            (j, k, f) => at_node(j) * (1.0 - f) + at_node(k) * f,
         };
         let (mut y, mut x) = near_wake_rows(&te_table, &gammas, &bands, near, self.near_velocity() * dt);
         let sheet =
