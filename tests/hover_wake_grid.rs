@@ -6,7 +6,7 @@
 //! fixed point) to a positive thrust within 30 revolutions, or stops with the error that
 //! names the formulas' range (`SemiEmpirical::check`): never a run that ends on the
 //! revolution cap, a NaN or a negative thrust. The split between tip vortex and sheet is
-//! held at the blade-element start's peak, so the iteration cannot feed on the blade-vortex
+//! held at the peak of the rotor's BEMT loading, so the iteration cannot feed on the blade-vortex
 //! interaction (it did: a negative `C_T` on an untwisted two-bladed rotor at 5°).
 //!
 //! Also: the closest pass of another blade's tip vortex (`closest_vortex_pass`) on

@@ -134,8 +134,10 @@ fn the_shape_is_laid_from_the_rotors_own_thrust() {
     // Shrunk bo105-hover, 40 revolutions (36 steps each): every laying's C_T comes from
     // the run's own thrust history, the revolution means F_n: the first two layings are
     // F_0, F_1; from the third on the secant step on F(C) − C over the last two layings,
-    // its slope held within [-1, 0.75], plain where the last two layings are within 0.1%
-    // (`wake::model::next_laid_ct`, written out again here: 1e-12 relative).
+    // its slope held within [-1, 0.75], plain where the last two layings are within 0.1%,
+    // and kept inside the bracket of the fixed point once there is one, bisecting it where
+    // the step would leave it (`wake::model::next_laid_ct`, written out again here: 1e-12
+    // relative).
     let Case::Rotor(case) = small_shaped_hover("kocurek-tangler") else { unreachable!() };
     let r = run_rotor(&case, Model::Usll);
     let cts = r.wake_shape_ct.as_deref().expect("a Kocurek-Tangler run reports its C_T");
@@ -144,19 +146,39 @@ fn the_shape_is_laid_from_the_rotors_own_thrust() {
     let q = rotor.rho * rotor.disk_area() * (rotor.omega * rotor.radius).powi(2);
     assert_eq!(r.thrust_n.len(), 40 * 36);
     let means: Vec<f64> = r.thrust_n.chunks(36).map(|rev| rev.iter().sum::<f64>() / 36.0 / q).collect();
+    let mut bisected = 0;
     for n in 1..=40 {
         let f = means[n - 1];
-        let want = if n < 3 || (cts[n - 1] - cts[n - 2]).abs() < 1e-3 * cts[n - 1].abs() {
+        let plain = n < 3 || (cts[n - 1] - cts[n - 2]).abs() < 1e-3 * cts[n - 1].abs();
+        let step = if plain {
             f
         } else {
             let slope = ((f - means[n - 2]) / (cts[n - 1] - cts[n - 2])).clamp(-1.0, 0.75);
             cts[n - 1] + (f - cts[n - 1]) / (1.0 - slope)
         };
+        // The step inside the bracket of the last laying and the latest earlier one (from
+        // the second on) whose F − C has the other sign, or its midpoint.
+        let g = |i: usize| means[i] - cts[i];
+        let other = (1..n - 1).rev().find(|&i| n >= 3 && g(i) * g(n - 1) < 0.0);
+        let want = match other {
+            Some(i) => {
+                let (lo, hi) = (cts[i].min(cts[n - 1]), cts[i].max(cts[n - 1]));
+                let margin = 1e-3 * (hi - lo);
+                if step > lo + margin && step < hi - margin {
+                    step
+                } else {
+                    0.5 * (cts[i] + cts[n - 1])
+                }
+            }
+            None => step,
+        };
+        bisected += usize::from(want != step);
         assert!((cts[n] - want).abs() <= 1e-12 * want.abs(), "laying {n}: C_T {} vs {want}", cts[n]);
     }
     // Kocurek & Tangler's shape now has a fixed point on bo105-hover (it drifted down to
     // C_T0 and stopped while the split followed the peak of the circulation): the laid
     // C_T settles to the revolution means.
+    println!("bisections: {bisected}");
     let n = cts.len();
     let last_change = (cts[n - 1] - cts[n - 2]).abs() / cts[n - 1];
     println!(

@@ -10,7 +10,9 @@
 //! * the iteration with the rotor's own `C_T`: on a shrunk `bo105-hover` the `C_T` the shape
 //!   was laid with settles (< 0.5% from one revolution to the next at the end), and the
 //!   last laying's `C_T` is the last revolution's mean `C_T` of the result (same
-//!   definition, 1e-12);
+//!   definition; within the 1e-3 convergence tolerance, the iteration's bracket may hold it);
+//! * an untwisted rotor (Knight & Hefner's) gets a tip vortex inboard of the tip (the split
+//!   at the BEMT loading's peak) and an induced power factor of at least 1;
 //! * `ullt run --tip-vortex` (`driver::run_case_tip_vortex`) reads the laid tip depth back
 //!   (1e-3 R; see the test);
 //! * validation: a Landgrebe shape on a free wake or on a wing is refused, naming the field.
@@ -87,7 +89,12 @@ fn the_shape_iterates_to_the_rotors_own_thrust() {
         last_change
     );
     assert!(last_change < 5e-3, "C_T still moves {last_change:e} per revolution");
-    assert!((cts[n - 1] - r.coefficients.ct).abs() < 1e-12 * r.coefficients.ct, "last laying vs result C_T");
+    // At the fixed point the last laying is the last revolution's mean C_T (the result's),
+    // within the presets' convergence tolerance (where the iteration's bracket held the
+    // laying, `wake::model::next_laid_ct`, not to rounding).
+    let gap = (cts[n - 1] - r.coefficients.ct).abs() / r.coefficients.ct;
+    println!("last laying vs the result's C_T: {gap:.1e}");
+    assert!(gap < 1e-3, "last laying vs result C_T: {gap:e}");
     // The helix run carries no shape C_T.
     let mut helix = case.clone();
     helix.solver.prescribed_wake = None;
@@ -155,4 +162,43 @@ fn the_tip_vortex_output_reads_the_laid_shape() {
     // section and one sheet node (0.1 R deeper at 90°) enters with the tiny trailed strength
     // beside the peak (measured 1.7e-4 R). The helix would be 0.07 R deeper at 90°.
     assert!(worst < 1e-3, "tip-vortex depth differs from the laid shape by {worst:e} R");
+}
+
+#[test]
+fn an_untwisted_rotor_gets_a_tip_vortex_and_no_less_than_ideal_induced_power() {
+    // Knight & Hefner's untwisted 4-bladed rotor (the `knight-hefner-4b` preset, 8°),
+    // shrunk (12 sections, 10°, 8 wake revolutions), without profile drag, so that C_P is
+    // the induced power alone. Momentum theory's ideal rotor (Leishman, *Principles*, §3.3)
+    // needs C_P = C_T^{3/2}/√2 at the least: the induced power factor κ = √2 C_P/C_T^{3/2}
+    // of a wake that carries the blades' vorticity where the flow puts it is at least 1
+    // (the helix gives 1.2–1.3 on these rotors; README, *Hover wakes on public rotor tests*).
+    //
+    // The split between tip vortex and sheet is the peak of the rotor's BEMT loading: inboard
+    // of the tip, where the BEMT circulation (Prandtl's tip loss) falls to zero. Before, the
+    // split was the peak of a uniform-inflow start estimate, which on an untwisted blade
+    // is the last section: the tip vortex carried the tip section's circulation only, the
+    // falling flank's tip-signed vorticity rode the fast inboard sheet, and κ was 0.75
+    // here (C_T 0.00710), 0.66 on the full-size 2-bladed rotor.
+    let mut case = rotor_preset("knight-hefner-4b");
+    case.solver.models = vec![Model::Ll];
+    case.solver.prescribed_wake = Some(PrescribedShape::new("landgrebe"));
+    case.solver.sections = 12;
+    case.solver.azimuth_step_deg = Some(10.0);
+    case.solver.wake_revolutions = Some(8.0);
+    let ullt::case::Airfoil::Linear { drag, .. } = &mut case.rotor.airfoil else { panic!("a linear airfoil") };
+    *drag = ullt::case::Drag::Polynomial { cd0: 0.0, cd1_per_rad: 0.0, cd2_per_rad2: 0.0 };
+    let rotor = ullt::driver::setup::rotor(&case).unwrap();
+    let split = ullt::driver::setup::landgrebe_rotor(&case, &rotor).peak_section;
+    let bemt = ullt::rotor::bemt::rotor_loads(&rotor, 0.0, Default::default()).unwrap();
+    let gamma: Vec<f64> = bemt.sections.iter().map(|s| s.lift / (rotor.rho * s.speed)).collect();
+    println!("split at section {split} of {} (r/R {:.3})", gamma.len(), rotor.r[split] / rotor.radius);
+    assert!(split + 2 < gamma.len(), "split {split}: the tip vortex would carry the last section's circulation only");
+    assert!(gamma.iter().all(|&g| g <= gamma[split]), "the split is BEMT's peak");
+    let r = run_rotor(&case, Model::Ll);
+    assert!(r.convergence.converged, "{:?}", r.convergence);
+    let (ct, cp) = (r.coefficients.ct, r.coefficients.cp);
+    let kappa = std::f64::consts::SQRT_2 * cp / ct.powf(1.5);
+    println!("Landgrebe, LL: C_T {ct:.5}, C_P {cp:.6}, kappa {kappa:.3}");
+    // 1 the ideal; 1.6 well over any hover rotor's (Leishman quotes 1.1–1.3).
+    assert!((1.0..1.6).contains(&kappa), "induced power factor {kappa}");
 }

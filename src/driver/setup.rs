@@ -10,6 +10,7 @@ use crate::case::{
     DEFAULT_TWIST_ZERO_STATION_R, DEFAULT_WING_FREE_WAKE_UPDATE_STEPS,
 };
 use crate::motion::{Harmonic, Profile};
+use crate::rotor::bemt::{self, BemtOptions};
 use crate::rotor::{Rotor, RotorInput};
 use crate::section::chord::{ChordProbes, ProbeSpacing};
 use crate::section::mean_line::MeanLine;
@@ -369,22 +370,42 @@ pub fn landgrebe_rotor(case: &RotorCase, rotor: &Rotor) -> LandgrebeRotor {
     let width = &rotor.sections().width;
     let span: f64 = width.iter().sum();
     let mean_chord = rotor.chord.iter().zip(width).map(|(c, w)| c * w).sum::<f64>() / span;
-    // The start's circulation shape, as `Solver::start_steady` builds it up to a factor
-    // per section that the peak does not need exactly: `c V Q` with the start inflow.
-    let sec = rotor.sections();
-    let start_gamma: Vec<f64> = rotor
-        .blade_element_q(rotor.initial_inflow())
-        .iter()
-        .enumerate()
-        .map(|(j, q)| sec.lift_factor[j] * sec.speed[j] * sec.semichord[j] * q)
-        .collect();
     LandgrebeRotor {
         radius: rotor.radius,
         blades: rotor.blades,
         solidity: rotor.blades as f64 * mean_chord / (PI * rotor.radius),
         twist_deg,
         tip_speed: rotor.omega * rotor.radius,
-        peak_section: peak_section(&start_gamma),
+        peak_section: peak_section(&split_circulation(rotor)),
+    }
+}
+
+/// The circulation whose peak splits a semi-empirical or free hover wake into tip vortex
+/// and inboard vorticity ([`LandgrebeRotor::peak_section`]): BEMT's, with Prandtl's tip and
+/// root loss and swirl ([`bemt::rotor_loads`] at `t = 0`), `Γ = L'/(ρW)` on each annulus
+/// (Kutta-Joukowski). It sees no wake geometry, so no blade-vortex interaction, and it falls
+/// to zero at the tip as the lifting lines' circulation does. The uniform-inflow start
+/// estimate (no tip loss) that it replaces rises to the last section on an untwisted blade,
+/// which left the tip vortex with the tip section's circulation only and put the falling
+/// flank's (tip-signed) trailed vorticity onto the fast inboard sheet: Landgrebe's wake then
+/// gave Knight & Hefner's 4-bladed rotor at 8° C_T 0.00794 against 0.00490 measured (LL),
+/// with the split at the BEMT peak 0.00496 (README, *Hover wakes on public rotor tests*).
+/// Where BEMT has no solution at some section, the start estimate's shape is taken.
+fn split_circulation(rotor: &Rotor) -> Vec<f64> {
+    match bemt::rotor_loads(rotor, 0.0, BemtOptions::default()) {
+        Ok(loads) => loads.sections.iter().map(|s| s.lift / (rotor.rho * s.speed)).collect(),
+        // The start's circulation shape, as `Solver::start_steady` builds it up to a
+        // factor per section that the peak does not need exactly: `c V Q` with the start
+        // inflow.
+        Err(_) => {
+            let sec = rotor.sections();
+            rotor
+                .blade_element_q(rotor.initial_inflow())
+                .iter()
+                .enumerate()
+                .map(|(j, q)| sec.lift_factor[j] * sec.speed[j] * sec.semichord[j] * q)
+                .collect()
+        }
     }
 }
 

@@ -74,8 +74,8 @@ pub struct FreeWake {
 /// How a time-marched rotor wake rolls up ([`FreeWake`]'s docs).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct RollUp {
-    /// The section whose circulation the tip vortex carries: the blade-element start's peak
-    /// ([`super::LandgrebeRotor::peak_section`], held for the run).
+    /// The section whose circulation the tip vortex carries: the peak of the rotor's BEMT
+    /// loading ([`super::LandgrebeRotor::peak_section`], held for the run).
     pub peak_section: usize,
     /// The inboard bands.
     pub root_bands: usize,

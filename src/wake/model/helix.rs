@@ -197,7 +197,7 @@ impl PrescribedWake {
     /// inflow update) at the `C_T` that [`next_laid_ct`] takes from the revolutions' mean
     /// thrust coefficients so far: iterated with the rotor's own `C_T` to the fixed point
     /// where the two agree. The split between tip vortex and sheet is held where the
-    /// blade-element start puts the peak circulation ([`LandgrebeRotor::peak_section`]).
+    /// rotor's BEMT loading puts the peak circulation ([`LandgrebeRotor::peak_section`]).
     pub fn semi_empirical(
         freestream: DVec3,
         axis: DVec3,

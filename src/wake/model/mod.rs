@@ -57,7 +57,7 @@ pub use relaxed::{
     NODE_TOLERANCE, RELAXATION, ROOT_BANDS,
 };
 pub use semi_empirical::{
-    fixed_point_distance, next_laid_ct, peak_section, roll_up, KocurekTangler, LandgrebeRotor, SemiEmpirical,
+    bracket, fixed_point_distance, next_laid_ct, peak_section, roll_up, KocurekTangler, LandgrebeRotor, SemiEmpirical,
     SemiEmpiricalShape, ROLL_UP_AGE, SECANT_BASE, SECANT_SLOPE,
 };
 

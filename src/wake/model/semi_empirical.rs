@@ -21,9 +21,10 @@ pub struct LandgrebeRotor {
     pub twist_deg: f64,
     /// Tip speed `ΩR` (m/s).
     pub tip_speed: f64,
-    /// The section of peak circulation of the blade-element start estimate, held for the
-    /// run: the split between tip vortex and sheet ([`SemiEmpiricalShape::tip_from`] is the
-    /// node after it), and the section whose circulation the tip vortex carries.
+    /// The section of peak circulation of the rotor's BEMT loading (Prandtl's tip and root
+    /// loss; `driver::setup::landgrebe_rotor`), held for the run: the split between tip
+    /// vortex and sheet ([`SemiEmpiricalShape::tip_from`] is the node after it), and the
+    /// section whose circulation the tip vortex carries.
     ///
     /// Held, not moved to the peak of the circulation the blade sheds: that circulation
     /// sees the previous blade's tip vortex, which passes a fraction of a chord under the
@@ -32,8 +33,11 @@ pub struct LandgrebeRotor {
     /// spike, put twice the smooth peak into the tip vortex and its negative flank onto
     /// the fast sheet, which strengthened the interaction: on `bo105-hover` the thrust
     /// fell for 30 revolutions (−40% against the measurement) and, with the tip side
-    /// rolled up ([`ROLL_UP_AGE`]), the run left the formulas' range. The blade-element
-    /// estimate sees no wake geometry, so it cannot feed on the interaction.
+    /// rolled up ([`ROLL_UP_AGE`]), the run left the formulas' range. BEMT sees no wake
+    /// geometry, so it cannot feed on the interaction; with its tip loss its circulation
+    /// falls to zero at the tip, as the lifting lines' does (a uniform-inflow estimate
+    /// rises to the last section of an untwisted blade, which put the tip-signed trailed
+    /// vorticity of the falling flank onto the sheet).
     pub peak_section: usize,
 }
 
@@ -62,6 +66,18 @@ pub fn peak_section(gamma: &[f64]) -> usize {
 /// the slope 0.5–0.9 of a split that followed the peak, needed 33–64 revolutions. The
 /// step `|C_{n+1} − C_n|` is the estimated distance to the fixed point (see
 /// [`fixed_point_distance`]).
+///
+/// Safeguarded as Dekker's method is: once two layings (the start's transient left out)
+/// have `g` of opposite signs, the fixed point lies between the last laying and the latest
+/// one of the other sign ([`bracket`]); a step that would leave that bracket (or land
+/// within [`SECANT_BASE`] of its width from its ends) bisects it instead, the plain step
+/// near convergence too (at a slope over 1 plain substitution diverges: left unguarded it
+/// cycled on three rotors of the grid, `tests/hover_wake_grid.rs`). So the last laying is
+/// the last revolution's mean only where no bracket held it, and within the convergence
+/// tolerance of it where one did. Where the tip vortex passes a fraction
+/// of a chord under the next blade, `F` is steep and not monotone (on a 5-bladed rotor of
+/// aspect ratio 5, `F` rose fourfold across 8% of `C` and fell again), and the bare secant
+/// cycled through four layings for 30 revolutions; in a bracket each step at least halves it.
 pub fn next_laid_ct(laid: &[f64], returned: &[f64]) -> f64 {
     let n = returned.len();
     let f = returned[n - 1];
@@ -69,11 +85,35 @@ pub fn next_laid_ct(laid: &[f64], returned: &[f64]) -> f64 {
         return f;
     }
     let (c, c_prev, f_prev) = (laid[n - 1], laid[n - 2], returned[n - 2]);
-    if (c - c_prev).abs() < SECANT_BASE * c.abs() {
-        return f;
+    let step = if (c - c_prev).abs() < SECANT_BASE * c.abs() {
+        f
+    } else {
+        let slope = (f - f_prev) / (c - c_prev);
+        c + (f - c) / (1.0 - slope.clamp(SECANT_SLOPE.0, SECANT_SLOPE.1))
+    };
+    match bracket(&laid[..n], returned) {
+        Some((a, b)) => {
+            let (lo, hi) = (a.min(b), a.max(b));
+            let margin = SECANT_BASE * (hi - lo);
+            if step > lo + margin && step < hi - margin {
+                step
+            } else {
+                0.5 * (a + b)
+            }
+        }
+        None => step,
     }
-    let slope = (f - f_prev) / (c - c_prev);
-    c + (f - c) / (1.0 - slope.clamp(SECANT_SLOPE.0, SECANT_SLOPE.1))
+}
+
+/// The bracket of [`next_laid_ct`]'s fixed point: the last laying `C_n` and the latest
+/// earlier one whose `g = F − C` has the other sign (`None` while every laying from the
+/// second on has the last's sign; a `g` of zero brackets nothing). The first laying, the
+/// start estimate run through the start transient, is left out.
+pub fn bracket(laid: &[f64], returned: &[f64]) -> Option<(f64, f64)> {
+    let n = returned.len().min(laid.len());
+    let g = |i: usize| returned[i] - laid[i];
+    let last = g(n.checked_sub(1)?);
+    (1..n - 1).rev().find(|&i| g(i) * last < 0.0).map(|i| (laid[n - 1], laid[i]))
 }
 
 /// The least relative distance between the last two laid `C_T` that [`next_laid_ct`]
