@@ -20,11 +20,18 @@
 // NACA 0012 by XFLR5 at Re 1e6, Ncrit 6 (the file of the shipped naca0012-xflr5-re1e6;
 // Caradonna-Tung's 0.75 R Re is 1.5e6). C_P at the measured C_T: each model's C_P interpolated linearly in C_T
 // between its sweep points.
-// Usage: node pkg-config/validate-hover.mjs [--quick] [--free] [--uvlm]   (after `cargo build
-// --release`; --quick: 2 and 4 blades of Knight & Hefner only; --free: the helix and the
-// relaxed free wake instead of the three prescribed wakes; --uvlm: instead, the lifting
-// surface beside LL and USLL on each wake at 4, 8 and 12° (Knight & Hefner 2 and 4 blades,
-// Caradonna & Tung, bo105-hover))
+//  * Landgrebe (USAAMRDL TR 71-24, 1971; tabulated by Harris 2020, App. A), with
+//    --landgrebe-rotor only (instead of the rotors above): the model rotor behind
+//    Landgrebe's wake formulas, untwisted NACA 0012, c = 0.037338 m, R = 0.6795 m (= N_b c/(πσ)
+//    from Harris's σ), root cutout 0.148 R, 2, 4, 6 and 8 blades, at the 600 ft/s tip speed
+//    (182.88 m/s; tip Mach 0.537, tip Re 4.7e5); the rows Harris notes "STALL" are shown,
+//    marked, and left out of the worst errors (the sections here have linear lift).
+// Usage: node pkg-config/validate-hover.mjs [--quick] [--free] [--uvlm] [--landgrebe-rotor]
+// (after `cargo build --release`; --quick: 2 and 4 blades of Knight & Hefner only; --free:
+// the helix and the relaxed free wake instead of the three prescribed wakes; --uvlm:
+// instead, the lifting surface beside LL and USLL on each wake at 4, 8 and 12° (Knight &
+// Hefner 2 and 4 blades, Caradonna & Tung, bo105-hover); --landgrebe-rotor: Landgrebe's
+// model rotor instead of the other rotors)
 // Timings are not measured here (see `ullt bench`).
 import { execFileSync } from "node:child_process";
 import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
@@ -52,6 +59,7 @@ const quick = process.argv.includes("--quick");
 // `free_wake_method` "relaxation") instead of the semi-empirical shapes.
 const WAKES = process.argv.includes("--free") ? ["helix", "free"] : ["helix", "landgrebe", "kocurek-tangler"];
 const uvlm = process.argv.includes("--uvlm");
+const landgrebeRotor = process.argv.includes("--landgrebe-rotor");
 let n = 0;
 const caseFile = (c) => {
   const f = join(dir, `case${n++}.json`);
@@ -136,11 +144,12 @@ function table(title, rows, res, withPower) {
   console.log(`|---|---|${cols.map(() => "---").join("|")}|`);
   rows.forEach((row, i) => {
     const cells = WAKES.flatMap((w) => MODELS.map((m) => cell(res[w][m][i], row.ct)));
-    console.log(`| ${row.coll}° | ${row.ct.toFixed(5)} | ${cells.join(" | ")} |`);
+    console.log(`| ${row.coll}°${row.stall ? " (stall)" : ""} | ${row.ct.toFixed(5)} | ${cells.join(" | ")} |`);
     for (const w of WAKES)
       for (const m of MODELS) {
         const ct = ctOf(res[w][m][i]);
-        if (ct != null && row.ct > 0 && !stopped(res[w][m][i])) summary.push({ title, w, m, kind: "C_T", e: (ct - row.ct) / row.ct });
+        if (ct != null && row.ct > 0 && !row.stall && !stopped(res[w][m][i]))
+          summary.push({ title, w, m, kind: "C_T", e: (ct - row.ct) / row.ct });
       }
   });
   if (!withPower) return;
@@ -153,17 +162,43 @@ function table(title, rows, res, withPower) {
         MODELS.map((m) => {
           const cp = cpAt(res[w][m].filter((r) => !stopped(r)), row.ct);
           if (cp == null) return "—";
-          summary.push({ title, w, m, kind: "C_P", e: (cp - row.cp) / row.cp });
+          if (!row.stall) summary.push({ title, w, m, kind: "C_P", e: (cp - row.cp) / row.cp });
           return `${cp.toFixed(6)} (${err(cp, row.cp)})`;
         })
       );
-      console.log(`| ${row.ct.toFixed(5)} | ${row.cp.toFixed(6)} | ${cells.join(" | ")} |`);
+      console.log(`| ${row.ct.toFixed(5)}${row.stall ? " (stall)" : ""} | ${row.cp.toFixed(6)} | ${cells.join(" | ")} |`);
     });
+}
+
+/** Landgrebe's model-rotor rows at one tip speed (ft/s), sorted by collective: the
+ * verbatim file's quirks (tests/data/hover/landgrebe_1971_usaamrdl_tr_71_24.csv, its
+ * header) handled as it says — split on commas and whitespace, "- 0.00133" joined. */
+function landgrebeRows(blades, tipSpeedFps) {
+  const lines = readFileSync(join(root, "tests/data/hover/landgrebe_1971_usaamrdl_tr_71_24.csv"), "utf8")
+    .split("\n")
+    .filter((l) => l.trim() && !l.startsWith("#") && !l.startsWith("number of blades"));
+  return lines
+    .map((l) => l.replace(/-\s+(\d)/g, "-$1").split(/[,\s]+/).filter((v) => v !== ""))
+    .map((v) => ({ nb: Number(v[0]), tip: Number(v[2]), coll: Number(v[5]), ct: Number(v[6]), cp: Number(v[7]), stall: v[11] === "STALL" }))
+    .filter((r) => r.nb === blades && r.tip === tipSpeedFps && r.ct > 0)
+    .sort((a, b) => a.coll - b.coll);
 }
 
 /** The rotors of the table: title, case, measured rows, whether power was measured. */
 function rotors() {
   const out = [];
+  if (landgrebeRotor) {
+    const drag0012 = dragTable("NACA 0012_T1_Re1.000_M0.00_N6.0.txt");
+    const [chord, tip] = [0.037338, 600 * 0.3048];
+    for (const nb of [2, 4, 6, 8]) {
+      const sigma = { 2: 0.03498, 4: 0.06997, 6: 0.10495, 8: 0.13994 }[nb];
+      const radius = (nb * chord) / (Math.PI * sigma);
+      const rpm = ((tip / radius) * 60) / (2 * Math.PI);
+      const c = rotorCase({ name: `landgrebe-${nb}b`, blades: nb, radius, chord, cutout: 0.148, rpm, drag: drag0012 });
+      out.push({ title: `Landgrebe's model rotor, ${nb} blades, 600 ft/s (σ = ${sigma})`, c, rows: landgrebeRows(nb, 600), power: true });
+    }
+    return out;
+  }
   const kh = csv("knight-hefner-1937.csv");
   const drag0015 = dragTable("NACA 0015_XFOIL6.99_Re0.200_M0.00_N9.0.txt");
   for (const nb of quick ? [2, 4] : [2, 3, 4, 5]) {
