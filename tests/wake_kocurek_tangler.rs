@@ -208,10 +208,23 @@ fn the_run_stops_where_the_iteration_leaves_the_formulas() {
     assert!(err.message.contains("revolution 1"), "{err}");
     // Landgrebe's edge is C_T = 0.
     let rotor = laid;
-    assert!(SemiEmpirical::Landgrebe.check(1e-6, &rotor, 3).is_ok());
-    assert!(SemiEmpirical::Landgrebe.check(0.0, &rotor, 3).unwrap_err().contains("revolution 3"));
-    assert!(SemiEmpirical::KocurekTangler.check(1.01 * ct0, &rotor, 3).is_ok());
-    assert!(SemiEmpirical::KocurekTangler.check(0.99 * ct0, &rotor, 3).is_err());
+    assert!(SemiEmpirical::Landgrebe.check(1e-6, 1e-6, &rotor, 3).is_ok());
+    assert!(SemiEmpirical::Landgrebe.check(0.0, 0.001, &rotor, 3).unwrap_err().contains("revolution 3"));
+    assert!(SemiEmpirical::KocurekTangler.check(1.01 * ct0, 1.01 * ct0, &rotor, 3).is_ok());
+    assert!(SemiEmpirical::KocurekTangler.check(0.99 * ct0, ct0, &rotor, 3).is_err());
+    // The error names the laid C_T, its C_T/σ and the formulas' first-passage depth of the
+    // previous blade's tip vortex in chords, 2|k₁|/σ (k₁ = −0.25(C_T/σ + 0.001 θ_tw) for
+    // Landgrebe's), written out again here.
+    let laid_ct = 0.001;
+    let text = SemiEmpirical::Landgrebe.check(-0.0001, laid_ct, &rotor, 4).unwrap_err();
+    let k1 = -0.25 * (laid_ct / rotor.solidity + 0.001 * rotor.twist_deg);
+    let depth = -2.0 * k1 / rotor.solidity;
+    assert!(depth > 0.0);
+    println!("{text}");
+    assert!(text.contains(&format!("laid at C_T {laid_ct:.5}")), "{text}");
+    assert!(text.contains(&format!("C_T/solidity {:.4}", laid_ct / rotor.solidity)), "{text}");
+    assert!(text.contains(&format!("{depth:.2} chords under the disk")), "{text}");
+    assert_eq!(text.contains("closer than a lifting line resolves"), depth < 0.5, "{text}");
 }
 
 #[test]

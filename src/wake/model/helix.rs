@@ -296,7 +296,8 @@ impl WakeModel for PrescribedWake {
                 self.renew = true;
                 if let (Some(ct), Some((formulas, l))) = (self.thrust_coefficient(), &self.semi_empirical) {
                     self.ct_returned.push(ct);
-                    formulas.check(ct, l, self.ct_returned.len())?;
+                    let laid = self.ct_laid.last().copied().unwrap_or(ct);
+                    formulas.check(ct, laid, l, self.ct_returned.len())?;
                     self.ct_laid.push(next_laid_ct(&self.ct_laid, &self.ct_returned));
                 }
             }

@@ -168,7 +168,16 @@ impl SemiEmpirical {
     /// wake would stay in the disk and the iteration (which has no fixed point there: a
     /// wake that descends less lowers the thrust again) runs away, so the run stops with
     /// the reason instead of going on with a shape the formulas do not give.
-    pub fn check(self, ct: f64, rotor: &LandgrebeRotor, revolution: usize) -> Result<(), String> {
+    ///
+    /// The error names the rotor's parameters that took it there (issue 24 item 2): the
+    /// `C_T` the last revolution was laid at (`laid`), its `C_T/σ`, and how far under the
+    /// disk the formulas put the previous blade's tip vortex when the next blade passes,
+    /// `−k₁ 2π/N_b` over the mean chord `c̄ = σπR/N_b`, i.e. `−2k₁/σ` chords (above the disk
+    /// where `k₁ > 0`, Kocurek & Tangler's at a `C_T` under their `C_T0`): under about
+    /// half a chord a lifting line over-reacts to the passage and the thrust falls with the
+    /// descent, which is how these runs leave the range (README, *Hover wakes on public
+    /// rotor tests*).
+    pub fn check(self, ct: f64, laid: f64, rotor: &LandgrebeRotor, revolution: usize) -> Result<(), String> {
         let (name, floor) = match self {
             SemiEmpirical::Landgrebe => ("Landgrebe's", 0.0),
             SemiEmpirical::KocurekTangler => {
@@ -178,10 +187,20 @@ impl SemiEmpirical {
         if ct > floor {
             return Ok(());
         }
+        // The depth under the disk at the first passage, in mean chords (negative: above).
+        let depth = -2.0 * self.shape(laid, rotor, DVec3::Z).k1 / rotor.solidity;
+        let side = if depth >= 0.0 { "under" } else { "above" };
         Err(format!(
             "{name} prescribed wake left its range: the mean thrust coefficient of revolution {revolution}, {ct:.5}, is at or below {floor:.5}, \
              where its wake stops descending; its iteration with the rotor's thrust has no fixed point here (use the helix, \
-             or another shape)"
+             or another shape). That revolution was laid at C_T {laid:.5} (C_T/solidity {:.4}; solidity {:.4}, {} blades, twist {:.1} deg), \
+             where the formulas put the previous blade's tip vortex {:.2} chords {side} the disk as the next blade passes{}",
+            laid / rotor.solidity,
+            rotor.solidity,
+            rotor.blades,
+            rotor.twist_deg,
+            depth.abs(),
+            if depth.abs() < 0.5 { ": closer than a lifting line resolves" } else { "" }
         ))
     }
 }
