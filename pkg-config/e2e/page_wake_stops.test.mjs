@@ -3,7 +3,7 @@
 //! shrunk (12 sections, 10°, 8 wake revolutions, up to 30 revolutions) as
 //! `wake_kocurek_tangler` runs it natively: the first revolution's C_T is under the
 //! formulas' C_T0 = 0.00084 and the run stops there (at 5° the shape now converges: issue
-//! 24 holds the tip-vortex split where the blade-element start puts it). The
+//! 24 holds the tip-vortex split at the peak of the rotor's BEMT loading). The
 //! page shows the engine's reason for each model that stops (USLL and LL both stop, in
 //! either order: each keeps its line; the revolution, the C_T and the edge, no section: it
 //! concerns the whole rotor), keeps the summary of the revolutions run, and writes the
