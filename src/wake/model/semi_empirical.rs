@@ -70,14 +70,14 @@ pub fn peak_section(gamma: &[f64]) -> usize {
 /// Safeguarded as Dekker's method is: once two layings (the start's transient left out)
 /// have `g` of opposite signs, the fixed point lies between the last laying and the latest
 /// one of the other sign ([`bracket`]); a step that would leave that bracket (or land
-/// within [`SECANT_BASE`] of its width from its ends) bisects it instead, the plain step
-/// near convergence too (at a slope over 1 plain substitution diverges: left unguarded it
-/// cycled on three rotors of the grid, `tests/hover_wake_grid.rs`). So the last laying is
-/// the last revolution's mean only where no bracket held it, and within the convergence
-/// tolerance of it where one did. Where the tip vortex passes a fraction
-/// of a chord under the next blade, `F` is steep and not monotone (on a 5-bladed rotor of
-/// aspect ratio 5, `F` rose fourfold across 8% of `C` and fell again), and the bare secant
-/// cycled through four layings for 30 revolutions; in a bracket each step at least halves it.
+/// within [`SECANT_BASE`] of its width from its ends) bisects it instead, and so each step
+/// at least halves it. The plain step near convergence is held too: at a slope over 1
+/// plain substitution diverges. Where the tip vortex passes a fraction of a chord under
+/// the next blade, `F` is steep and not monotone (on a 5-bladed rotor of aspect ratio 5 it
+/// rose fourfold across 8% of `C` and fell again), and unguarded the iteration cycled to
+/// the revolution cap on three rotors of `tests/hover_wake_grid.rs`. The last laying is
+/// therefore the last revolution's mean only where no bracket held it, and within the
+/// convergence tolerance of it where one did.
 pub fn next_laid_ct(laid: &[f64], returned: &[f64]) -> f64 {
     let n = returned.len();
     let f = returned[n - 1];
