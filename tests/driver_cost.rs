@@ -20,27 +20,30 @@ fn counts_follow_the_code() {
     // (2880 − 432)/8 = 306 groups; 558 in all.
     let e = estimate(&Case::Rotor(c.clone()), Model::Usll).unwrap();
     assert_eq!(e.steps, 4320);
-    assert_eq!(e.kernel_builds, 31);
+    // 31 builds of the march (one a revolution and the start's) and, a steady rotor, the
+    // solved start's at most `MAX_LAYINGS` (12) with their kernel products (n a laying).
+    let layings = ullt::driver::steady::MAX_LAYINGS as f64;
+    assert_eq!(e.kernel_builds, 31 + layings as u64);
     let groups = 144.0 + 72.0 + 36.0 + 306.0;
     // One combined kernel a group and the oldest group's shed kernel (no starting vortex),
     // four probes.
-    assert_eq!(e.multiply_adds, 4320.0 * (groups + 1.0) * (30.0 * 4.0) * 30.0);
+    assert_eq!(e.multiply_adds, (4320.0 + layings * 30.0) * (groups + 1.0) * (30.0 * 4.0) * 30.0);
     assert_eq!(e.direct_evaluations, 0.0);
     // A build, 4 blades, 30 sections, 4 probes: trailed filaments (31 a group) at the own
     // line and the other blades' probes (30 (1 + 3·4)), shed filaments (30 a group) at
     // every blade's probes (30·4·4), the bound vortices (30 × 30·4·4), the new row
     // (30·30·(2 + 3·4)·4) and the planar images (30 a group at their own 4 probes).
     let per_build = groups * 31.0 * 390.0 + groups * 30.0 * 480.0 + 30.0 * 480.0 + 50400.0 + groups * 120.0;
-    assert_eq!(e.build_evaluations, 31.0 * per_build);
+    assert_eq!(e.build_evaluations, (31.0 + layings) * per_build);
     // LL: one probe, trailed and shed kernels, no planar images.
     let l = estimate(&Case::Rotor(c.clone()), Model::Ll).unwrap();
-    assert_eq!(l.multiply_adds, 4320.0 * (groups + 1.0) * 30.0 * 30.0);
+    assert_eq!(l.multiply_adds, (4320.0 + layings * 30.0) * (groups + 1.0) * 30.0 * 30.0);
     assert_eq!(l.direct_evaluations, 0.0);
-    // Twice the revolutions, twice the convolution.
+    // Twice the revolutions, twice the march's convolution.
     let mut c2 = c.clone();
     c2.solver.revolutions = Some(60.0);
     let e2 = estimate(&Case::Rotor(c2), Model::Usll).unwrap();
-    assert_eq!(e2.multiply_adds, 2.0 * e.multiply_adds);
+    assert_eq!(e2.multiply_adds, (2.0 * 4320.0 + layings * 30.0) * (groups + 1.0) * (30.0 * 4.0) * 30.0);
     // A free wake is priced by direct sums on the blade and the tree code on the wake,
     // and costs far more; the direct sums on the wake (θ = 0) more still: there the
     // wake's part is every free node against every filament of every blade.

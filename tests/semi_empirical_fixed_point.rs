@@ -72,11 +72,12 @@ fn wandering_rotor(revolutions: f64) -> ullt::case::Case {
 }
 
 #[test]
-fn a_shape_with_no_fixed_point_stops_at_the_cap_naming_it() {
+fn a_march_that_finds_no_fixed_point_stops_at_the_cap_naming_it() {
     // Before: "converged" in 15 revolutions on a laying of 0.00734 where the rotor
-    // returned 0.0155. Now the stop names the spread of the layings and the passage.
+    // returned 0.0155. Now the stop names the spread of the layings and the passage. The
+    // march from the estimate (`Simulation::new_estimated`): its iteration wanders.
     let case = wandering_rotor(30.0);
-    let mut sim = ullt::driver::Simulation::new(&case, Model::Ll).unwrap();
+    let mut sim = ullt::driver::Simulation::new_estimated(&case, Model::Ll).unwrap();
     let e = sim.run().expect_err("no fixed point: the run stops");
     println!("{e}");
     assert_eq!(e.step, 30 * 36, "at the cap");
@@ -85,8 +86,33 @@ fn a_shape_with_no_fixed_point_stops_at_the_cap_naming_it() {
     assert!(e.message.contains("closer than a lifting line resolves"), "{e}");
     // A run cut shorter than `VERDICT_REVOLUTIONS` ends unconverged, as asked.
     let short = wandering_rotor((ullt::driver::VERDICT_REVOLUTIONS - 1) as f64);
-    let mut sim = ullt::driver::Simulation::new(&short, Model::Ll).unwrap();
+    let mut sim = ullt::driver::Simulation::new_estimated(&short, Model::Ll).unwrap();
     sim.run().expect("a short run ends without a verdict");
     let ullt::case::result::ModelResult::Rotor(r) = sim.result() else { panic!("a rotor result") };
     assert!(!r.convergence.converged);
+}
+
+#[test]
+fn the_same_rotor_solved_at_its_steady_state_has_a_fixed_point() {
+    // The march's layings wander between C_T 0.0073 and 0.0155 because each revolution
+    // keeps rows shed on older layings; solved directly (`driver::steady`: every laying
+    // exact, a secant on one variable) the same rotor has a fixed point, the laying its
+    // rotor returns within 1e-6, with the previous tip vortex under a tenth of a chord
+    // from the blade, which the result reports (`closest_vortex_pass`) as closer than a
+    // lifting line resolves.
+    let case = wandering_rotor(30.0);
+    let mut sim = ullt::driver::Simulation::new(&case, Model::Ll).unwrap();
+    sim.run().expect("the run ends");
+    let ullt::case::result::ModelResult::Rotor(r) = sim.result() else { panic!("a rotor result") };
+    let cts = r.wake_shape_ct.as_deref().expect("a semi-empirical run reports its layings");
+    let laid = cts[r.convergence.revolutions_run as usize - 1];
+    let gap = (laid - r.coefficients.ct).abs() / r.coefficients.ct;
+    let pass = r.closest_vortex_pass.as_ref().expect("a multi-bladed rotor reports its closest pass");
+    println!(
+        "laid {laid:.6e}, returned {:.6e}, gap {gap:.1e}, pass {:.3} chords",
+        r.coefficients.ct, pass.distance_chords
+    );
+    assert!(r.convergence.converged);
+    assert!(gap < 1e-6, "laid {laid} against {}", r.coefficients.ct);
+    assert!(pass.distance_chords < 0.5);
 }

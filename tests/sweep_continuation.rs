@@ -17,7 +17,12 @@ use ullt::driver::sweep::{chains, point_cases, run_point, run_sweep};
 /// BO-105 in hover shrunk (10 sections, 10° steps, 5 wake revolutions), LL, collective 5°
 /// to 12° by 1°: 8 points, 4 chains of 2.
 fn sweep_case() -> (Vec<Case>, Vec<f64>) {
-    let mut c = rotor_preset("bo105-hover");
+    sweep_of("bo105-hover")
+}
+
+/// The preset `name` shrunk and swept as in [`sweep_case`].
+fn sweep_of(name: &str) -> (Vec<Case>, Vec<f64>) {
+    let mut c = rotor_preset(name);
     c.solver.models = vec![Model::Ll];
     c.solver.sections = 10;
     c.solver.azimuth_step_deg = Some(10.0);
@@ -36,7 +41,21 @@ fn chains_are_fixed_by_the_point_count() {
 
 #[test]
 fn continued_points_are_their_single_runs_within_tolerance() {
-    let (points, values) = sweep_case();
+    // In steady hover every point starts at its solved steady state (`driver::steady`),
+    // from its neighbour's state or from the estimate alike, and takes the fewest
+    // revolutions either way; under a 2/rev pitch harmonic the runs march, and the
+    // continued points take fewer revolutions than their single runs.
+    let (chain, single) = chain_and_single_revolutions("bo105-hover");
+    assert!(chain <= single, "steady hover, revolutions: chain {chain}, single {single}");
+    let (chain, single) = chain_and_single_revolutions("bo105-pitch-2p");
+    assert!(chain < single, "2/rev pitch, revolutions: chain {chain}, single {single}");
+}
+
+/// Checks every point of [`sweep_of`]`(name)`'s sweep against its single run (thrust
+/// within the tolerance, torque within twice it, a chain's first point bit for bit);
+/// returns the revolutions the chains and the single runs took.
+fn chain_and_single_revolutions(name: &str) -> (f64, f64) {
+    let (points, values) = sweep_of(name);
     let swept = run_sweep(&points, &values, &|_, _| {}).unwrap();
     let (mut revs_single, mut revs_chain) = (0.0, 0.0);
     for (k, (p, c)) in swept.iter().zip(&points).enumerate() {
@@ -61,8 +80,8 @@ fn continued_points_are_their_single_runs_within_tolerance() {
             assert_eq!(p.models, single.models, "point {k} starts its chain");
         }
     }
-    // The four continued points took fewer revolutions than their single runs.
-    assert!(revs_chain < revs_single, "revolutions: chain {revs_chain}, single {revs_single}");
+    println!("{name}: revolutions, chains {revs_chain}, single runs {revs_single}");
+    (revs_chain, revs_single)
 }
 
 #[test]

@@ -137,9 +137,12 @@ fn the_shape_is_laid_from_the_rotors_own_thrust() {
     // its slope held within [-1, 0.75], plain where the last two layings are within 0.1%,
     // and kept inside the bracket of the fixed point once there is one (its other end at
     // most three layings back), bisecting it where the step would leave it
-    // (`wake::model::next_laid_ct`, written out again here: 1e-12 relative).
+    // (`wake::model::next_laid_ct`, written out again here: 1e-12 relative); a step that
+    // moves the laying by no more than `HELD` of it keeps the laying (the wake not laid
+    // again). The march from the estimate (`run_rotor_estimated`): a run started at its
+    // solved steady state has nothing to iterate.
     let Case::Rotor(case) = small_shaped_hover("kocurek-tangler") else { unreachable!() };
-    let r = run_rotor(&case, Model::Usll);
+    let r = run_rotor_estimated(&case, Model::Usll);
     let cts = r.wake_shape_ct.as_deref().expect("a Kocurek-Tangler run reports its C_T");
     assert_eq!(cts.len(), 41);
     let rotor = ullt::driver::setup::rotor(&case).unwrap();
@@ -175,6 +178,8 @@ fn the_shape_is_laid_from_the_rotors_own_thrust() {
             None => step,
         };
         bisected += usize::from(want != step);
+        let want =
+            if (want - cts[n - 1]).abs() <= ullt::wake::model::HELD * cts[n - 1].abs() { cts[n - 1] } else { want };
         assert!((cts[n] - want).abs() <= 1e-12 * want.abs(), "laying {n}: C_T {} vs {want}", cts[n]);
     }
     // Kocurek & Tangler's shape now has a fixed point on bo105-hover (it drifted down to

@@ -20,6 +20,7 @@
 //! are counted as near, so builds are over-counted by up to 2× for distant groups).
 
 use super::setup;
+use super::steady::MAX_LAYINGS;
 use super::Engine;
 use crate::case::validate::{CaseError, MAX_MEMORY_BYTES, MAX_RUN_SECONDS};
 use crate::case::{Case, FreeWakeMethod, Model, WakeKind, DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_TREE_THETA};
@@ -365,7 +366,14 @@ fn estimate_lifting_line(case: &Case, model: SectionModel) -> CostEstimate {
     let (n, rows) = (z.n, z.rows as f64);
     let lattice_bytes = rows * (n + 1.0) * 24.0 * 2.0 + rows * n * 8.0;
     match (s.wake, relaxed(case)) {
-        (WakeKind::Prescribed, _) => prescribed_work(&mut est, &z, &sampling, g),
+        (WakeKind::Prescribed, _) => {
+            prescribed_work(&mut est, &z, &sampling, g);
+            if let Case::Rotor(c) = case {
+                if super::steady::applies(c) {
+                    steady_work(&mut est, &z, g);
+                }
+            }
+        }
         (WakeKind::Free, true) => {
             prescribed_work(&mut est, &z, &sampling, g);
             relaxation_work(&mut est, case, &z);
@@ -400,6 +408,17 @@ fn prescribed_work(est: &mut CostEstimate, z: &Sizes, p: &Sampling, g: f64) {
     let (products, stored) = if z.shed { (g + 1.0, 2.0 * g + 1.0) } else { (g, g) };
     est.multiply_adds = z.steps as f64 * products * np * z.n;
     est.memory_bytes = stored * np * z.n * 8.0;
+}
+
+/// A steady rotor's solved start (`driver::steady`) at its most: [`MAX_LAYINGS`] layings,
+/// each a kernel build and one kernel product per section (the steady equation's matrix).
+fn steady_work(est: &mut CostEstimate, z: &Sizes, g: f64) {
+    let layings = MAX_LAYINGS as f64;
+    let per_build = est.build_evaluations / est.kernel_builds.max(1) as f64;
+    est.kernel_builds += MAX_LAYINGS as u64;
+    est.build_evaluations += layings * per_build;
+    let products = if z.shed { g + 1.0 } else { g };
+    est.multiply_adds += layings * z.n * products * z.n * z.nc * z.n;
 }
 
 /// True for a rotor whose free wake is relaxed (`solver.free_wake_method` `"relaxation"`).

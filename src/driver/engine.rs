@@ -15,6 +15,7 @@
 
 use super::continuation::Continuation;
 use super::setup;
+use super::steady;
 use super::stepper::Stepper;
 use crate::case::{Model, RotorCase, WingCase};
 use crate::rotor::bemt::{Bemt, BemtOptions};
@@ -70,8 +71,14 @@ mod tests {
 /// How a rotor run starts.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum Start {
-    /// From the blade-element state with the momentum inflow and a developed wake.
+    /// From a developed wake: a steady rotor's lifting lines on a prescribed wake at their
+    /// solved fixed point (`driver::steady`), every other run (and a steady one where the
+    /// solve finds nothing) from the blade-element state with the momentum inflow.
     Developed,
+    /// From the blade-element state with the momentum inflow and a developed wake, the
+    /// fixed point not solved: the march alone (the reference the steady start is checked
+    /// against).
+    Estimated,
     /// As [`Start::Developed`], its inflow and sections' angles shifted by what a
     /// neighbouring converged run hands on ([`Continuation`]).
     Continued(Continuation),
@@ -79,16 +86,20 @@ pub(crate) enum Start {
     Impulsive,
 }
 
-/// `model`'s engine on the rotor `case`, nothing run yet, and the case's time stepping.
-pub(crate) fn rotor(
-    case: &RotorCase,
-    model: Model,
-    start: Start,
-) -> Result<(Box<dyn Stepper>, setup::RotorStepping), String> {
+/// A rotor's engine, nothing run yet: the engine, the case's time stepping, and where the
+/// run starts at a solved steady state (`driver::steady`), that start.
+pub(crate) struct RotorEngine {
+    pub engine: Box<dyn Stepper>,
+    pub stepping: setup::RotorStepping,
+    pub steady: Option<steady::SteadyStart>,
+}
+
+/// `model`'s engine on the rotor `case` ([`RotorEngine`]).
+pub(crate) fn rotor(case: &RotorCase, model: Model, start: Start) -> Result<RotorEngine, String> {
     let rotor = setup::rotor(case)?;
-    let st = setup::rotor_stepping(case, rotor.omega);
-    let engine = rotor_engine(case, model, rotor, &st, start)?;
-    Ok((engine, st))
+    let stepping = setup::rotor_stepping(case, rotor.omega);
+    let (engine, steady) = rotor_engine(case, model, rotor, &stepping, start)?;
+    Ok(RotorEngine { engine, stepping, steady })
 }
 
 /// `model`'s engine on `rotor` (of `case`) stepped by `st`.
@@ -98,7 +109,7 @@ fn rotor_engine(
     rotor: Rotor,
     st: &setup::RotorStepping,
     start: Start,
-) -> Result<Box<dyn Stepper>, String> {
+) -> Result<(Box<dyn Stepper>, Option<steady::SteadyStart>), String> {
     let developed = start != Start::Impulsive;
     let continued = match &start {
         Start::Continued(c) => c.start(&rotor),
@@ -107,22 +118,30 @@ fn rotor_engine(
     let section_model = match Engine::of(model) {
         Engine::BladeElementMomentum => {
             // The same stepping, each step solved on its own (quasi-steady).
-            return Ok(Box::new(Bemt::new(rotor, st.dt, BemtOptions::default())));
+            return Ok((Box::new(Bemt::new(rotor, st.dt, BemtOptions::default())), None));
         }
         Engine::Surface => None,
         Engine::LiftingLine(m) => Some(m),
     };
     let merging = if section_model.is_some() { st.merging } else { Merging::NONE };
     let num = setup::numerics(&case.solver, st.dt, st.wake_rows, merging, &rotor.sections().semichord);
-    let (wake, q0) = match continued {
-        Some((inflow, q)) => (setup::rotor_wake_at(case, &rotor, st.steps_per_rev, inflow), q),
-        None => {
-            let wake = setup::rotor_wake(case, &rotor, st.steps_per_rev);
-            // The blade-element downwash with the momentum inflow (the lifting lines' start).
-            let q0 = rotor.blade_element_q(wake.inflow());
-            (wake, q0)
+    // The start estimate: a converged neighbour's, or the blade-element downwash with the
+    // momentum inflow.
+    let (v0, q0) = continued.unwrap_or_else(|| {
+        let v = rotor.initial_inflow();
+        (v, rotor.blade_element_q(v))
+    });
+    // A steady rotor's lifting lines start at their solved fixed point where one is found.
+    let solved = match section_model {
+        Some(m) if start != Start::Estimated && steady::applies(case) => {
+            steady::steady_start(case, &rotor, m, &num, st.steps_per_rev, (v0, q0.clone()))
         }
+        _ => None,
     };
+    if let Some((solver, start)) = solved {
+        return Ok((Box::new(solver), Some(start)));
+    }
+    let wake = setup::rotor_wake_at(case, &rotor, st.steps_per_rev, v0);
     let rho = rotor.rho;
     let Some(section_model) = section_model else {
         let sec = rotor.sections();
@@ -132,13 +151,13 @@ fn rotor_engine(
         if developed {
             surface.start_steady(&g0);
         }
-        return Ok(Box::new(surface));
+        return Ok((Box::new(surface), None));
     };
     let mut solver = Solver::new(rotor, section_model, num, rho, wake);
     if developed {
         solver.start_steady(&q0);
     }
-    Ok(Box::new(solver))
+    Ok((Box::new(solver), None))
 }
 
 /// `model`'s engine on the wing `case` (`dt` the time step, `rows` the wake rows kept),

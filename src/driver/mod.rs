@@ -17,6 +17,7 @@ pub mod cost;
 pub mod engine;
 pub mod setup;
 mod simulation;
+pub mod steady;
 mod stepper;
 pub mod sweep;
 pub mod trim;

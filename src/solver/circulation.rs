@@ -161,13 +161,38 @@ pub(super) fn solve_circulation(
     sections: &StepSections,
     it: &Iteration,
 ) -> Result<Circulation, SolverError> {
-    let eq = affine_step(samples, sections);
+    solve_affine(affine_step(samples, sections), it)
+}
+
+/// A lifting line's steady circulation: `Γ_j = kf_j G_j` (with a polar times `s(G_j)`),
+/// `G_j = g0_j + g1_j Q_j` the sections' steady responses, `Q = q_kin + B Γ` with `B`
+/// (`n × n`, row-major) every filament's influence at unit ring strength when the whole
+/// wake carries the bound circulation: the same equation as a step's
+/// ([`solve_circulation`]) with the steady gains in place of one step's and the whole wake
+/// in place of the new row, solved by the same Newton starts.
+pub(super) fn solve_steady_circulation(
+    q_kin: &[f64],
+    b: Vec<f64>,
+    steady: &[(f64, f64)],
+    sections: &StepSections,
+    it: &Iteration,
+) -> Result<Circulation, SolverError> {
+    let sec = sections.constants;
+    let n = sec.len();
+    let kf = (0..n).map(|j| sec.lift_factor[j] * sec.speed[j] * sec.semichord[j]).collect();
+    let (g0, g1) = steady.iter().copied().unzip();
+    let eq = AffineStep { n, qa: q_kin.to_vec(), b, kf, g0, g1, static_lift: sections.static_lift };
+    solve_affine(eq, it)
+}
+
+/// [`solve_circulation`]'s Newton starts on the affine equation `eq`.
+fn solve_affine(eq: AffineStep, it: &Iteration) -> Result<Circulation, SolverError> {
     let n = eq.n;
-    let frozen: Vec<f64> = match sections.static_lift {
+    let frozen: Vec<f64> = match eq.static_lift {
         Some(sl) => it.alpha_e.iter().zip(sl).map(|(&a, s)| s.ratio(a).0).collect(),
         None => Vec::new(),
     };
-    let starts: Vec<(Vec<f64>, Option<&[f64]>)> = match sections.static_lift {
+    let starts: Vec<(Vec<f64>, Option<&[f64]>)> = match eq.static_lift {
         None => vec![(it.gamma.to_vec(), None)],
         Some(_) => vec![
             (it.gamma.to_vec(), None),

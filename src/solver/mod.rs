@@ -193,7 +193,7 @@ pub use dense::{solve_dense, LuFactors};
 pub use model::{SectionModel, StaticLift};
 pub use ring::BladeRing;
 pub use sampling::{ProbeRule, WakeSampling};
-pub use step::Solver;
+pub use step::{Solver, SteadyState};
 pub use uvlm::{Uvlm, DEFAULT_CHORDWISE_PANELS};
 
 use crate::section::chord::ChordProbes;

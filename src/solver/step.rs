@@ -22,6 +22,9 @@ use crate::wake::model::{Release, WakeModel};
 use crate::wake::tree::TreeSettings;
 use glam::{DMat3, DVec3};
 
+mod steady;
+pub use steady::SteadyState;
+
 /// The time-marching solver for one sectional model on one lifting system.
 pub struct Solver<S: LiftingSystem> {
     /// The wing or rotor.
@@ -152,6 +155,15 @@ impl<S: LiftingSystem> Solver<S> {
         if q.len() != self.gamma.len() {
             return false;
         }
+        self.set_sections_steady(q);
+        lay_developed_wake(&mut self.wake, &self.pose.te, &self.gamma, &rigid, self.num.max_rows, self.num.dt);
+        self.started_at_rest = false;
+        true
+    }
+
+    /// Every section as if its `Q` had been `q[j]` (rad) forever: its state, its bound
+    /// circulation and its effective angle (the sections' part of [`Self::start_steady`]).
+    fn set_sections_steady(&mut self, q: &[f64]) {
         let sec = self.system.sections();
         let static_lift = self.system.static_lift();
         for (j, &qj) in q.iter().enumerate() {
@@ -163,9 +175,6 @@ impl<S: LiftingSystem> Solver<S> {
                 self.gamma[j] *= sl[j].ratio(g).0;
             }
         }
-        lay_developed_wake(&mut self.wake, &self.pose.te, &self.gamma, &rigid, self.num.max_rows, self.num.dt);
-        self.started_at_rest = false;
-        true
     }
 
     /// Chooses how the known wake's influence is computed from the next step on.

@@ -46,6 +46,18 @@ pub fn run_rotor(case: &RotorCase, model: Model) -> RotorModelResult {
     }
 }
 
+/// [`run_rotor`] from the blade-element estimate alone (`Simulation::new_estimated`): the
+/// march, without the solved steady start of a steady rotor (`driver::steady`).
+pub fn run_rotor_estimated(case: &RotorCase, model: Model) -> RotorModelResult {
+    validate::validate(&Case::Rotor(case.clone())).expect("valid case");
+    let mut sim = Simulation::new_estimated(&Case::Rotor(case.clone()), model).unwrap();
+    sim.run().unwrap();
+    match sim.result() {
+        ModelResult::Rotor(r) => r,
+        ModelResult::Wing(_) => unreachable!(),
+    }
+}
+
 /// First harmonic `(a, b)` of `x(t) ≈ x̄ + a sin ωt + b cos ωt` over the last `n` samples
 /// (which must span whole periods).
 pub fn first_harmonic(t: &[f64], x: &[f64], omega: f64, n: usize) -> (f64, f64) {

@@ -80,6 +80,16 @@ impl Simulation {
         }
     }
 
+    /// [`Self::new`], but a steady rotor's lifting lines too start from the blade-element
+    /// estimate, their fixed point not solved first (`driver::steady`): the march alone,
+    /// the reference the steady start is checked against.
+    pub fn new_estimated(case: &Case, model: Model) -> Result<Self, String> {
+        match case {
+            Case::Rotor(c) => Self::rotor(c, model, Start::Estimated),
+            Case::Wing(c) => Self::wing(c, model),
+        }
+    }
+
     /// [`Self::new`] for a rotor on a prescribed wake, its developed start shifted by what
     /// a neighbouring converged run hands on (`driver::continuation`); any other case (a
     /// free wake, a wing) starts as in [`Self::new`].
@@ -93,13 +103,19 @@ impl Simulation {
     }
 
     fn rotor(case: &RotorCase, model: Model, start: Start) -> Result<Self, String> {
-        let (engine, st) = engine::rotor(case, model, start)?;
+        let engine::RotorEngine { engine, stepping: st, steady } = engine::rotor(case, model, start)?;
         let excitation_per_rev = setup::excitation_per_rev(case);
+        let mut revolutions = Revolutions::new(st.steps_per_rev, &excitation_per_rev);
+        if let Some(s) = &steady {
+            // The solved state is a steady state: its thrust is the mean the first
+            // revolution's change is measured against.
+            revolutions.seed(s.state.axial_force);
+        }
         Ok(Self {
             engine,
             model,
             total_steps: st.total_steps,
-            revolutions: Revolutions::new(st.steps_per_rev, &excitation_per_rev),
+            revolutions,
             excitation_per_rev,
             convergence_tolerance: case.solver.convergence_tolerance,
             history: History::default(),

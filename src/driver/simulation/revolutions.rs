@@ -137,6 +137,13 @@ impl Revolutions {
         }
     }
 
+    /// Takes `mean` (N) as the window's mean before the first revolution: a run started at
+    /// a solved steady state (`driver::steady`), whose thrust is the same at every step,
+    /// measures its first revolution's change against it.
+    pub fn seed(&mut self, mean: f64) {
+        self.means.push(mean);
+    }
+
     /// Steps in the window (0 for a wing).
     pub fn window_steps(&self) -> usize {
         self.window.map_or(0, |w| w.revolutions * self.steps_per_rev)

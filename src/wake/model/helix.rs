@@ -247,6 +247,12 @@ impl PrescribedWake {
     }
 }
 
+/// The relative change of a prescribed wake's inflow (or laid `C_T`) at a revolution's end
+/// below which the wake is not laid again ([`PrescribedWake`]'s `after_step`): 1e-9, a
+/// millionth of the presets' convergence tolerance (a case asking for a tolerance under
+/// it gets its wake's fixed point to this fraction, not to its tolerance).
+pub const HELD: f64 = 1e-9;
+
 /// Gives every row of `lattice` older than the `shed` rows the blade has shed (rows laid by
 /// a developed start, carrying its guessed circulation) the circulation of the newest shed
 /// row at the same phase of the `period` (steps; a revolution), once a whole period has been
@@ -291,16 +297,39 @@ impl WakeModel for PrescribedWake {
         }
     }
 
+    /// At a revolution's end the wake is laid again: the helix at the momentum inflow of
+    /// the revolution's mean thrust, a semi-empirical shape at the next `C_T` of its
+    /// iteration. Where that moves the inflow or the `C_T` by no more than [`HELD`] of
+    /// itself (a run at its fixed point, as one started at its solved steady state is), the
+    /// wake stays as laid, its epoch and so the solver's kernels kept: the same geometry
+    /// to that fraction, without rebuilding the kernels every revolution.
     fn after_step(&mut self, axial_force: f64) -> Result<(), String> {
-        if let Some(m) = &mut self.momentum {
-            if m.push(axial_force) {
-                self.epoch += 1;
-                self.renew = true;
-                if let (Some(ct), Some((formulas, l))) = (self.thrust_coefficient(), &self.semi_empirical) {
-                    self.ct_returned.push(ct);
-                    let laid = self.ct_laid.last().copied().unwrap_or(ct);
-                    formulas.check(ct, laid, l, self.ct_returned.len())?;
-                    self.ct_laid.push(next_laid_ct(&self.ct_laid, &self.ct_returned));
+        let Some(m) = &mut self.momentum else { return Ok(()) };
+        let held_inflow = m.inflow;
+        if !m.push(axial_force) {
+            return Ok(());
+        }
+        self.renew = true;
+        let moved = |new: f64, old: f64| (new - old).abs() > HELD * old.abs();
+        match (self.thrust_coefficient(), &self.semi_empirical) {
+            (Some(ct), Some((formulas, l))) => {
+                self.ct_returned.push(ct);
+                let laid = self.ct_laid.last().copied().unwrap_or(ct);
+                formulas.check(ct, laid, l, self.ct_returned.len())?;
+                let next = next_laid_ct(&self.ct_laid, &self.ct_returned);
+                if moved(next, laid) {
+                    self.ct_laid.push(next);
+                    self.epoch += 1;
+                } else {
+                    self.ct_laid.push(laid);
+                }
+            }
+            _ => {
+                let m = self.momentum.as_mut().expect("checked above");
+                if moved(m.inflow, held_inflow) {
+                    self.epoch += 1;
+                } else {
+                    m.inflow = held_inflow;
                 }
             }
         }

@@ -50,7 +50,7 @@ mod relaxed;
 mod semi_empirical;
 
 pub use free::{FreeWake, RollUp};
-pub use helix::{PrescribedWake, RigidWake, WakeShape, WakeTable};
+pub use helix::{PrescribedWake, RigidWake, WakeShape, WakeTable, HELD};
 pub use momentum::{momentum_inflow, MomentumInflow};
 pub use relaxed::{
     bands, near_wake_rows, FreeLayout, RelaxedWake, FINE_MARGIN_DEG, FREE_AGE_STEP_DEG, INNER_ITERATIONS,

@@ -1,0 +1,98 @@
+//! A steady rotor started at its fixed point: the lifting lines' steady state on the
+//! prescribed wake, with the wake laid where that state's thrust lays it.
+//!
+//! A rotor in steady hover or axial flight (no pitch or flap harmonics) on a prescribed
+//! wake settles, when it settles, where two fixed points meet:
+//!
+//! * the blades' steady state on the wake as laid (`Solver::steady_state`, solved at once:
+//!   every kept row carries the bound circulation, see `solver/step/steady.rs`), and
+//! * the wake laid by that state's thrust `T`: the helix descends at the momentum inflow
+//!   `v = m(T)` ([`momentum_inflow`]), a semi-empirical shape is laid at the `C_T` of that
+//!   inflow (the wake's start inflow `v` stands for the thrust `2ρA v (v + V∞)`, the `C_T`
+//!   its shape is laid at, [`setup::rotor_wake_at`]).
+//!
+//! The second is one equation in one unknown, `g(v) = m(T(v)) − v = 0`, each `T(v)` a wake
+//! laid at `v` and the blades solved on it. The time march iterates it by substitution,
+//! one revolution a step, which rings where `|dm(T)/dv| > 1` (`bo105-hover` at 0° and 1°
+//! collective ran to the 30-revolution cap). Here it is solved by the secant method from
+//! the run's start estimate and the substitution's first step, to
+//! [`INFLOW_TOLERANCE`] of the tip speed, in at most [`MAX_LAYINGS`] layings. Every
+//! laying is exact (no kept rows from older layings), so the secant sees a function, not a
+//! drifting history.
+//!
+//! The run then starts developed at the solution (`Solver::start_steady` at its `Q`, the
+//! wake at its inflow) and marches as any run: its revolutions check the fixed point (a
+//! march from it stays there to rounding) and give the histories. Where the solve finds
+//! nothing (a laying whose thrust is not finite, a steady equation Newton cannot solve, no
+//! convergence in [`MAX_LAYINGS`]) the run starts from the estimate as before.
+
+use super::setup;
+use crate::case::{RotorCase, WakeKind};
+use crate::rotor::Rotor;
+use crate::solver::{Numerics, SectionModel, Solver, SteadyState};
+use crate::wake::model::momentum_inflow;
+
+/// The outer iteration stops when a laying's inflow and its thrust's momentum inflow
+/// differ by less than this fraction of the tip speed.
+pub const INFLOW_TOLERANCE: f64 = 1e-9;
+
+/// The most layings the outer iteration takes before it gives up (the run then starts
+/// from the estimate). The secant takes 3 to 6 on the presets and the hover validation
+/// rotors; the cost model prices every one (`driver::cost`).
+pub const MAX_LAYINGS: usize = 12;
+
+/// True where a rotor run's lifting lines start at their solved steady state: a prescribed
+/// wake and no pitch or flap harmonics (every step of the settled run the same).
+pub fn applies(case: &RotorCase) -> bool {
+    case.solver.wake == WakeKind::Prescribed && setup::excitation_per_rev(case).is_empty()
+}
+
+/// Where a steady rotor's run starts: the solved inflow and state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SteadyStart {
+    /// The wake's inflow (m/s): the momentum inflow of [`Self::state`]'s thrust.
+    pub inflow: f64,
+    /// The blades' steady state on the wake laid at [`Self::inflow`].
+    pub state: SteadyState,
+    /// Layings the outer iteration took.
+    pub layings: usize,
+}
+
+/// The steady start of `model` on `rotor` (of `case`, stepped with `num`, `steps_per_rev`
+/// steps a revolution) from the estimate `(v, q)`: the inflow (m/s) and every section's
+/// `Q` (rad). Returns the solver of the last laying, started at its steady state, and the
+/// start; `None` where the solve finds nothing (see the module docs).
+pub fn steady_start(
+    case: &RotorCase,
+    rotor: &Rotor,
+    model: SectionModel,
+    num: &Numerics,
+    steps_per_rev: usize,
+    (v, q): (f64, Vec<f64>),
+) -> Option<(Solver<Rotor>, SteadyStart)> {
+    let tolerance = INFLOW_TOLERANCE * rotor.omega.abs() * rotor.radius;
+    let laid = |v: f64, q: &[f64]| -> Option<(Solver<Rotor>, SteadyState, f64)> {
+        let wake = setup::rotor_wake_at(case, rotor, steps_per_rev, v);
+        let mut solver = Solver::new(rotor.clone(), model, num.clone(), rotor.rho, wake);
+        let state = solver.steady_state(q).ok().flatten()?;
+        let m = momentum_inflow(state.axial_force, rotor.rho, rotor.disk_area(), rotor.axial_speed);
+        m.is_finite().then_some((solver, state, m - v))
+    };
+    let (mut v0, mut q) = (v, q);
+    let mut v1 = v0;
+    let mut g0 = 0.0;
+    for layings in 1..=MAX_LAYINGS {
+        let (solver, state, g1) = laid(v1, &q)?;
+        if g1.abs() <= tolerance {
+            return Some((solver, SteadyStart { inflow: v1, state, layings }));
+        }
+        // The substitution's step first, then the secant's.
+        let step = if layings > 1 && g1 != g0 { -g1 * (v1 - v0) / (g1 - g0) } else { g1 };
+        (v0, g0, q) = (v1, g1, state.q);
+        v1 += step;
+        if !v1.is_finite() {
+            return None;
+        }
+    }
+    None
+}
