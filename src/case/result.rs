@@ -104,6 +104,11 @@ pub struct Convergence {
     /// from the file).
     #[serde(default = "one_revolution", skip_serializing_if = "is_one_revolution")]
     pub window_revolutions: u32,
+    /// A steady rotor's lifting lines on a prescribed wake start at their solved fixed
+    /// point (`driver::steady`): the layings of the wake its solve took (absent where the
+    /// run started from the blade-element estimate).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub solved_start_layings: Option<u32>,
 }
 
 impl Default for Convergence {
@@ -114,6 +119,7 @@ impl Default for Convergence {
             tolerance: None,
             converged: false,
             window_revolutions: 1,
+            solved_start_layings: None,
         }
     }
 }

@@ -114,9 +114,10 @@ pub fn chains(points: usize) -> Vec<std::ops::Range<usize>> {
     out
 }
 
-/// Runs the points of a sweep by [`chains`], as many chains at once as the cores hold
-/// their models (`available_parallelism / models`, at least one: every point runs its
-/// models on threads of their own, and more runs than cores only share the caches);
+/// Runs the points of a sweep by [`chains`], as many chains at once as there are cores
+/// (every point runs its models on threads of their own: two chains of USLL and LL on two
+/// cores take `bo105-hover`'s 13-point sweep in 38.7 s against 65.6 s one chain at a time,
+/// the same CPU time, as LL finishes in a third of USLL's time and left a core idle);
 /// `done(index, point)` is called as each point finishes (from the chain's thread).
 /// Returns the points in order. The numbers do not depend on the threads.
 pub fn run_sweep(
@@ -126,8 +127,7 @@ pub fn run_sweep(
 ) -> Result<Vec<SweepPoint>, String> {
     let ranges = chains(points.len());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let models = points.first().map_or(1, |c| c.solver().models.len().max(1));
-    let lanes = (cores / models).clamp(1, ranges.len().max(1));
+    let lanes = cores.clamp(1, ranges.len().max(1));
     let next = std::sync::atomic::AtomicUsize::new(0);
     let run_chain = |range: std::ops::Range<usize>| -> Result<Vec<(usize, SweepPoint)>, String> {
         let mut from: BTreeMap<crate::case::Model, HandOn> = BTreeMap::new();

@@ -147,6 +147,37 @@ fn push_shed(row: &[DVec3], s: &[f64], cores: &Cores, end: usize, out: &mut Segm
     }
 }
 
+/// The known wake's samples per unit ring strength when every row of a developed wake
+/// (no starting vortex) of `rows` rows carries the same strengths: `n` columns of
+/// `n N_C`, column `m` at unit strength on section `m` on every row. What
+/// [`Kernels::influence`] sums over the groups at equal `G_b = G` telescopes: each group's
+/// `C_b = T_b + S_{b−1} − S_b`, plus the oldest group's `S_b` where there is no starting
+/// vortex, sum to `Σ_b T_b + S_te` (with an implicit near panel `T_0` moves into the new
+/// row's `a`: here it is kept in the sum, to be added to the plain new-row influence). So
+/// the steady state needs the trailed kernels of every group (the oldest one cut short
+/// where the rows do not fill it) and the trailing edge's shed kernel, not the groups'
+/// shed kernels: about half a build's evaluations for USLL and LL. Equal to the kernels'
+/// sum to rounding (`steady_start` tests the fixed point it gives against the march).
+pub(super) fn steady_known(at: &LineProbes, num: &Numerics, rigid: &RigidWake, rows: usize) -> Vec<f64> {
+    let pose = at.pose;
+    let np = at.semichord.len() * at.xi.len();
+    let dt = num.dt;
+    let mut sum = if at.sampling.samples_shed() {
+        unit_shed_kernel(at, &num.cores, &pose.te, 0.0, dt)
+    } else {
+        vec![0.0; np * at.semichord.len()]
+    };
+    let mut ahead = pose.te.clone();
+    let mut last = vec![DVec3::ZERO; pose.te.len()];
+    for range in crate::wake::lattice::groups(rows.min(num.max_rows), num.merging) {
+        rigid.lay_row(&pose.te, range.end, range.end, dt, &mut last);
+        let t = unit_trailed_kernel(at, &num.cores, &ahead, &last, 0.5 * (range.start + range.end) as f64);
+        sum.iter_mut().zip(&t).for_each(|(s, t)| *s += t);
+        std::mem::swap(&mut ahead, &mut last);
+    }
+    sum
+}
+
 impl Kernels {
     /// Empty kernels of `rigid` for the blade sampled at `at`: the new-row influence and,
     /// for a model that samples shed filaments, the trailing edge's shed kernel.

@@ -59,6 +59,8 @@ pub struct Simulation {
     error: Option<SolverError>,
     /// Rotor: the blade pitch at 0.75 R without harmonics (deg), for the coefficients.
     collective_075r_deg: f64,
+    /// Rotor: the layings a solved steady start took (`driver::steady`), if it started so.
+    solved_start_layings: Option<u32>,
 }
 
 impl Simulation {
@@ -121,6 +123,7 @@ impl Simulation {
             history: History::default(),
             error: None,
             collective_075r_deg: setup::collective_075r_deg(case),
+            solved_start_layings: steady.map(|s| s.layings as u32),
         })
     }
 
@@ -138,6 +141,7 @@ impl Simulation {
             history: History::default(),
             error: None,
             collective_075r_deg: f64::NAN,
+            solved_start_layings: None,
         })
     }
 

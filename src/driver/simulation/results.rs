@@ -86,6 +86,7 @@ pub(super) fn rotor(sim: &Simulation, sys: &Rotor) -> RotorModelResult {
             tolerance: sim.convergence_tolerance,
             converged: sim.converged_or_default(),
             window_revolutions: sim.window_revolutions() as u32,
+            solved_start_layings: sim.solved_start_layings,
         }),
         trim: None,
     }

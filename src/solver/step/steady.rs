@@ -17,8 +17,11 @@
 //!
 //! `B[j, m] = Σ_k w_k (w_old(e_m) + A e_m)_{j,k}`,
 //!
-//! one known-wake evaluation per section at unit ring strength `e_m` on every row, by the
-//! step's own path (its kernels, or the direct sums). `G_j` is the section's steady
+//! the known wake at unit ring strength `e_m` on every row. On equal rows the step's
+//! kernel sum telescopes (`kernels::steady_known`): the shed kernels of the groups cancel
+//! pairwise and `w_old(e_m)` is every group's trailed kernel plus the trailing edge's shed
+//! kernel, about half of a kernel build's evaluations (the run's first step then builds its
+//! kernels once, and keeps them while the wake is held). `G_j` is the section's steady
 //! response, `G_j = g1_j Q_j` ([`SectionModel::steady`]: USLL the steady gains of its
 //! rational fits, LL `G = Q`), and the equation is the step's affine equation with the
 //! steady gains in place of one step's and `B` in place of `A`: solved by the same Newton
@@ -36,14 +39,16 @@
 //!
 //! ## Why it equals the march
 //!
-//! Nothing is new: the samples are the step's, the section responses
+//! Nothing is new: the samples are the step's kernels summed (to rounding), the section responses
 //! ([`SectionState::steady`](crate::section::time_domain::SectionState::steady)) are the
 //! fixed points of the step's recursions, and the loads are the step's loads of that
 //! state. A march started from the solution ([`Solver::start_steady`] at its `Q`) stays
 //! there to rounding (the test `steady_start`).
 
-use super::{Posed, Solver};
+use super::Solver;
 use crate::solver::circulation::{solve_steady_circulation, Circulation, Iteration};
+use crate::solver::influence::new_row_influence;
+use crate::solver::kernels::steady_known;
 use crate::solver::{LiftingSystem, SolverError};
 
 /// A lifting line's steady state on its wake as laid ([`Solver::steady_state`]).
@@ -71,22 +76,23 @@ impl<S: LiftingSystem> Solver<S> {
         if !self.start_steady(q_start) {
             return Ok(None);
         }
+        let Some(rigid) = self.wake_model.rigid() else { return Ok(None) };
         let n = self.gamma.len();
         let nc = self.probes.len();
+        let np = n * nc;
         let posed = self.next_pose();
-        let a = self.new_row_samples(&posed);
+        let at = self.probes_at(&posed);
+        let a = new_row_influence(&at, &self.num.cores);
+        let known = steady_known(&at, &self.num, &rigid, self.wake.len());
         let mut b = vec![0.0; n * n];
-        let mut unit = vec![0.0; n];
-        for m in 0..n {
-            unit[m] = 1.0;
-            self.set_wake_gamma(&unit);
-            unit[m] = 0.0;
-            let w = self.known_samples(&posed);
-            for j in 0..n {
-                for k in 0..nc {
-                    let p = j * nc + k;
-                    b[j * n + m] += self.probes.w_q[k] * (w[p] + a[p * n + m]);
-                }
+        for j in 0..n {
+            for m in 0..n {
+                b[j * n + m] = (0..nc)
+                    .map(|k| {
+                        let p = j * nc + k;
+                        self.probes.w_q[k] * (known[m * np + p] + a[p * n + m])
+                    })
+                    .sum();
             }
         }
         let q_kin = posed.pose.q_kin.clone();
@@ -112,7 +118,7 @@ impl<S: LiftingSystem> Solver<S> {
         self.set_sections_steady(&q);
         let gamma = self.gamma.clone();
         self.set_wake_gamma(&gamma);
-        let w_old = self.known_samples(&posed);
+        let w_old: Vec<f64> = (0..np).map(|p| (0..n).map(|m| known[m * np + p] * gamma[m]).sum()).collect();
         let held = Circulation { gamma: gamma.clone(), kf: circ.kf, iterations: circ.iterations };
         let (loads, _, _) = self.loads(&posed.pose, w_old, &a, &held, 1)?;
         let axial_force = self.system.axial_force(&loads);
@@ -123,31 +129,6 @@ impl<S: LiftingSystem> Solver<S> {
     fn set_wake_gamma(&mut self, gamma: &[f64]) {
         for row in &mut self.wake.rows {
             row.gamma.copy_from_slice(gamma);
-        }
-    }
-
-    /// The known wake's samples at the blade `posed`, by the step's path (kernels where
-    /// they apply, else the direct sums).
-    fn known_samples(&mut self, posed: &Posed) -> Vec<f64> {
-        if self.refresh_kernels(posed) {
-            let k = self.kernels.as_ref().expect("refreshed");
-            k.influence(&self.probes_at(posed), &self.num, &self.wake, self.since_rest())
-        } else {
-            self.old_wake_influence(&self.probes_at(posed))
-        }
-    }
-
-    /// The unknown new row's samples `a` (with an implicit near panel's) at the blade
-    /// `posed`, by the step's path.
-    fn new_row_samples(&mut self, posed: &Posed) -> Vec<f64> {
-        if self.refresh_kernels(posed) {
-            let k = self.kernels.as_ref().expect("refreshed");
-            match (&k.near, self.near_panel_implicit()) {
-                (Some(near), true) => near.clone(),
-                _ => k.new_row.clone(),
-            }
-        } else {
-            self.new_row_influence_with_near(&self.probes_at(posed))
         }
     }
 }
