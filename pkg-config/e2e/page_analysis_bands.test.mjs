@@ -2,7 +2,7 @@
 //
 // Expectation: for every model, the band is [ψ_end − 360° × window_revolutions, ψ_end] of its
 // own result (the engine's window: src/driver/simulation/revolutions.rs), on the plots' x in
-// revolutions (ψ / 360°), and the plot's canvas is shaded in the middle of it. (The page
+// revolutions (ψ / 360°), and the plot's canvas is shaded a third of the way into it (off the grid lines). (The page
 // before this test drew one band, the last model's: 720–1080° for all.) Screenshot:
 // target/e2e/analysis-bands.png.
 import { test } from "node:test";
@@ -45,8 +45,11 @@ test("each model's analysis window is shaded where that model ends", { timeout: 
 
     for (const [m, e] of Object.entries(ends)) {
       for (const plot of ["a", "b"]) {
-        const share = await shadedShare(page, plot, (e.end - 180 * e.window) / 360);
-        assert.ok(share > 0.5, `${m}: plot ${plot} is shaded at the middle of its window (${(100 * share).toFixed(0)}% of the column)`);
+        // A third of the way into the window, not its middle: with the runs 2 and 3
+        // revolutions long the x ticks (and grid lines) fall every half revolution, on the
+        // middles.
+        const share = await shadedShare(page, plot, (e.end - 240 * e.window) / 360);
+        assert.ok(share > 0.5, `${m}: plot ${plot} is shaded a third into its window (${(100 * share).toFixed(0)}% of the column)`);
       }
     }
     const bands = (await page.locator("#plot-history-a").getAttribute("data-bands")) ?? "";

@@ -21,9 +21,10 @@ test("links and runs meet the cost check", { timeout: 300_000 }, async (t) => {
       await waitReady(p);
       await choosePreset(p, "bo105-hover");
       preset = JSON.parse(await formCaseJson(p));
-      // bo105-hover: 12 s natively by the cost model (USLL, which samples every shed
-      // filament at 4 probes since issue 23; 10 s before), 16 s here, converging earlier.
-      assert.match(await p.locator("#run-estimate").textContent(), /^estimate: at most 16 s · 50 MB$/);
+      // bo105-hover: 14 s natively by the cost model (USLL, which samples every shed
+      // filament at 4 probes since issue 23, and the solved steady start's 12 layings at
+      // most, session 17; 12 s before, 10 s before issue 23), 19 s here, converging earlier.
+      assert.match(await p.locator("#run-estimate").textContent(), /^estimate: at most 19 s · 50 MB$/);
       await p.context().close();
     }
     await t.test("a costly link loads and waits for Run", async () => {

@@ -82,7 +82,12 @@ test("numbers on the page: one rule per quantity, in rows, hints, legends, axes 
     const head = lines[0].split(",");
     const col = head.indexOf(`${order[0]}_thrust_n`);
     const thrust = await p.evaluate((m) => window.ulltPage.run.results[m].thrust_n, order[0]);
-    lines.slice(1).forEach((l, i) => assert.equal(Number(l.split(",")[col]), thrust[i], `CSV row ${i + 1}`));
+    // Rows past a model's last step (its run converged before another's) leave its cells empty.
+    lines.slice(1).forEach((l, i) => {
+      const cell = l.split(",")[col];
+      if (i < thrust.length) assert.equal(Number(cell), thrust[i], `CSV row ${i + 1}`);
+      else assert.equal(cell, "", `CSV row ${i + 1}: past ${order[0]}'s last step`);
+    });
     const vtk = await download(p, "#export-vtk-btn");
     const vl = vtk.text.split("\n");
     const n = Number(/^POINTS (\d+) float/m.exec(vtk.text)[1]);
