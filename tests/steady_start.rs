@@ -18,9 +18,8 @@
 
 mod common;
 use common::*;
-use ullt::case::result::{ModelResult, RotorModelResult};
-use ullt::case::{Case, Model, PrescribedShape, RotorCase};
-use ullt::driver::Simulation;
+use ullt::case::result::RotorModelResult;
+use ullt::case::{Model, PrescribedShape, RotorCase};
 
 /// Shrunk `bo105-hover` at `collective` (deg): 15 sections, 10° steps, 8 wake revolutions.
 fn shrunk(collective: f64) -> RotorCase {
@@ -34,14 +33,10 @@ fn shrunk(collective: f64) -> RotorCase {
 
 /// `model` on `case`, from the solved state or (`estimated`) from the estimate alone.
 fn run(case: &RotorCase, model: Model, estimated: bool) -> RotorModelResult {
-    let case = Case::Rotor(case.clone());
-    ullt::case::validate::validate(&case).expect("valid case");
-    let mut sim = if estimated { Simulation::new_estimated(&case, model) } else { Simulation::new(&case, model) }
-        .expect("the case builds");
-    sim.run().expect("the run ends");
-    match sim.result() {
-        ModelResult::Rotor(r) => r,
-        ModelResult::Wing(_) => unreachable!(),
+    if estimated {
+        run_rotor_estimated(case, model)
+    } else {
+        run_rotor(case, model)
     }
 }
 

@@ -37,20 +37,24 @@ pub fn run_wing(case: &WingCase, model: Model) -> WingModelResult {
 
 /// Runs one model of a rotor case to the end.
 pub fn run_rotor(case: &RotorCase, model: Model) -> RotorModelResult {
-    validate::validate(&Case::Rotor(case.clone())).expect("valid case");
-    let mut sim = Simulation::new(&Case::Rotor(case.clone()), model).unwrap();
-    sim.run().unwrap();
-    match sim.result() {
-        ModelResult::Rotor(r) => r,
-        ModelResult::Wing(_) => unreachable!(),
-    }
+    run_rotor_with(case, model, Simulation::new)
 }
 
 /// [`run_rotor`] from the blade-element estimate alone (`Simulation::new_estimated`): the
 /// march, without the solved steady start of a steady rotor (`driver::steady`).
 pub fn run_rotor_estimated(case: &RotorCase, model: Model) -> RotorModelResult {
-    validate::validate(&Case::Rotor(case.clone())).expect("valid case");
-    let mut sim = Simulation::new_estimated(&Case::Rotor(case.clone()), model).unwrap();
+    run_rotor_with(case, model, Simulation::new_estimated)
+}
+
+/// Runs one model of a rotor case, built by `build`, to the end.
+fn run_rotor_with(
+    case: &RotorCase,
+    model: Model,
+    build: fn(&Case, Model) -> Result<Simulation, String>,
+) -> RotorModelResult {
+    let case = Case::Rotor(case.clone());
+    validate::validate(&case).expect("valid case");
+    let mut sim = build(&case, model).unwrap();
     sim.run().unwrap();
     match sim.result() {
         ModelResult::Rotor(r) => r,
