@@ -84,12 +84,11 @@ test("a sweep is priced before it starts, asks by Run's rule, shows time left, m
     await p.waitForFunction(() => document.body.dataset.sweepState === "running");
     assert.equal(p.dialogs.length, asked + 1, "Run sweep asked first");
     assert.match(p.dialogs[asked], /This sweep of 13 points \(26 runs\) is estimated at .* on this page by the cost model/);
-    // Time left from the start: before any run of the sweep has finished.
-    await p.waitForTimeout(1500);
-    const early = await p.evaluate(() => ({ text: document.querySelector("#sweep-status").textContent, finished: window.ulltPage.sweep().finished }));
-    console.log(`early status: ${early.text}`);
-    assert.equal(early.finished, 0, "no run has finished yet");
-    assert.match(early.text, /0\/26 runs done, \d running \(\d+% of the work by the cost model, about .+ left\)/);
+    // Time left from the start: before any run of the sweep has finished (polled: a
+    // point's LL run, started at its solved steady state, takes about a second here).
+    const early = /0\/26 runs done, \d running \(\d+% of the work by the cost model, about .+ left\)/;
+    await p.waitForFunction((re) => new RegExp(re).test(document.querySelector("#sweep-status").textContent), early.source, { timeout: 10_000, polling: 50 });
+    console.log(`early status: ${await p.locator("#sweep-status").textContent()}`);
     await p.click("#sweep-cancel-btn");
     await waitSweep(p);
 
