@@ -66,6 +66,11 @@ struct AffineStep<'a> {
     static_lift: Option<&'a [StaticLift]>,
 }
 
+/// `kf_j = a0 β V b` per section: the bound circulation per unit `G` (both equations').
+fn circulation_factors(sec: &SectionConstants) -> Vec<f64> {
+    (0..sec.len()).map(|j| sec.lift_factor[j] * sec.speed[j] * sec.semichord[j]).collect()
+}
+
 fn affine_step<'a>(samples: &StepSamples, sections: &StepSections<'a>) -> AffineStep<'a> {
     let sec = sections.constants;
     let n = sec.len();
@@ -82,11 +87,10 @@ fn affine_step<'a>(samples: &StepSamples, sections: &StepSections<'a>) -> Affine
         }
         qa[j] = s;
     }
-    let mut kf = vec![0.0; n];
+    let kf = circulation_factors(sec);
     let mut g0 = vec![0.0; n];
     let mut g1 = vec![0.0; n];
     for j in 0..n {
-        kf[j] = sec.lift_factor[j] * sec.speed[j] * sec.semichord[j];
         let dtau = sec.speed[j] * sections.dt / sec.semichord[j];
         (g0[j], g1[j]) = sections.model.affine_circulation(&sections.fits[j], &sections.states[j], dtau);
     }
@@ -179,7 +183,7 @@ pub(super) fn solve_steady_circulation(
 ) -> Result<Circulation, SolverError> {
     let sec = sections.constants;
     let n = sec.len();
-    let kf = (0..n).map(|j| sec.lift_factor[j] * sec.speed[j] * sec.semichord[j]).collect();
+    let kf = circulation_factors(sec);
     let (g0, g1) = steady.iter().copied().unzip();
     let eq = AffineStep { n, qa: q_kin.to_vec(), b, kf, g0, g1, static_lift: sections.static_lift };
     solve_affine(eq, it)
