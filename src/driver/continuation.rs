@@ -41,6 +41,9 @@ pub struct Continuation {
     pub inflow_m_s: f64,
     /// `δε_j` (rad), per section.
     pub induced_angle_rad: Vec<f64>,
+    /// The slope `g'` of its solved steady start's outer iteration (`driver::steady`), for
+    /// the next run's first laying; `None` where it did not start so.
+    pub inflow_slope: Option<f64>,
 }
 
 /// The blade-element estimate's inflow (m/s) and per-section induced angle `v cos φ₀ / V`
@@ -73,8 +76,11 @@ impl Continuation {
         let induced_angle_rad: Vec<f64> =
             span.induced_angle_deg.iter().zip(&eps).map(|(a, e)| a.to_radians() - e).collect();
         let inflow_m_s = result.wake_inflow_m_s - v;
-        (inflow_m_s.is_finite() && induced_angle_rad.iter().all(|x| x.is_finite()))
-            .then_some(Continuation { inflow_m_s, induced_angle_rad })
+        (inflow_m_s.is_finite() && induced_angle_rad.iter().all(|x| x.is_finite())).then_some(Continuation {
+            inflow_m_s,
+            induced_angle_rad,
+            inflow_slope: None,
+        })
     }
 
     /// The start of the next run on `rotor`: its wake inflow (m/s) and every section's `Q`

@@ -111,9 +111,9 @@ fn rotor_engine(
     start: Start,
 ) -> Result<(Box<dyn Stepper>, Option<steady::SteadyStart>), String> {
     let developed = start != Start::Impulsive;
-    let continued = match &start {
-        Start::Continued(c) => c.start(&rotor),
-        _ => None,
+    let (continued, slope) = match &start {
+        Start::Continued(c) => (c.start(&rotor), c.inflow_slope),
+        _ => (None, None),
     };
     let section_model = match Engine::of(model) {
         Engine::BladeElementMomentum => {
@@ -134,7 +134,7 @@ fn rotor_engine(
     // A steady rotor's lifting lines start at their solved fixed point where one is found.
     let solved = match section_model {
         Some(m) if start != Start::Estimated && steady::applies(case) => {
-            steady::steady_start(case, &rotor, m, &num, st.steps_per_rev, (v0, q0.clone()))
+            steady::steady_start(case, &rotor, m, &num, st.steps_per_rev, (v0, q0.clone()), slope)
         }
         _ => None,
     };

@@ -15,10 +15,17 @@
 //! laid at `v` and the blades solved on it. The time march iterates it by substitution,
 //! one revolution a step, which rings where `|dm(T)/dv| > 1` (`bo105-hover` at 0° and 1°
 //! collective ran to the 30-revolution cap). Here it is solved by the secant method from
-//! the run's start estimate and the substitution's first step, to
-//! [`INFLOW_TOLERANCE`] of the tip speed, in at most [`MAX_LAYINGS`] layings. Every
-//! laying is exact (no kept rows from older layings), so the secant sees a function, not a
-//! drifting history.
+//! the run's start estimate, to [`INFLOW_TOLERANCE`] of the tip speed, in at most
+//! [`MAX_LAYINGS`] layings. Every laying is exact (no kept rows from older layings), so the
+//! secant sees a function, not a drifting history.
+//!
+//! The first step, before two layings give a secant, is the substitution's (`v + g`, the
+//! slope `g' = −1` of a wake that does not answer), or, where a neighbouring converged run
+//! hands on its last secant slope (`driver::continuation`: the previous point of a sweep,
+//! the previous iterate of a trim), Newton's step on that slope, `v − g / g'`. The
+//! neighbour's slope is not this point's, so only the first step takes it; the secant
+//! goes on from the two layings as before. On `bo105-hover`'s 1° collective sweep it saves
+//! a laying at most points (see `SteadyStart::slope`, the test `steady_start`).
 //!
 //! The run then starts developed at the solution (`Solver::start_steady` at its `Q`, the
 //! wake at its inflow) and marches as any run: its revolutions check the fixed point (a
@@ -30,11 +37,19 @@ use super::setup;
 use crate::case::{RotorCase, WakeKind};
 use crate::rotor::Rotor;
 use crate::solver::{Numerics, SectionModel, Solver, SteadyState};
-use crate::wake::model::momentum_inflow;
+use crate::wake::model::{momentum_inflow, HELD};
 
-/// The outer iteration stops when a laying's inflow and its thrust's momentum inflow
-/// differ by less than this fraction of the tip speed.
-pub const INFLOW_TOLERANCE: f64 = 1e-9;
+/// The outer iteration stops when a laying's inflow `v` and its thrust's momentum inflow
+/// differ by less than this fraction of `v` (plus [`INFLOW_FLOOR`] of the tip speed, for
+/// an inflow near 0): a quarter of [`HELD`], so that the march from the solution (whose
+/// thrust is the solution's) moves the helix's inflow by under `HELD / 4` of itself and a
+/// semi-empirical shape's `C_T` (`∝ v (v + V∞)`) by under `HELD / 2`, and the wake is
+/// held.
+pub const INFLOW_TOLERANCE: f64 = HELD / 4.0;
+
+/// The outer iteration's absolute floor, a fraction of the tip speed (see
+/// [`INFLOW_TOLERANCE`]).
+pub const INFLOW_FLOOR: f64 = 1e-12;
 
 /// The most layings the outer iteration takes before it gives up (the run then starts
 /// from the estimate). The secant takes 3 to 6 on the presets and the hover validation
@@ -56,12 +71,17 @@ pub struct SteadyStart {
     pub state: SteadyState,
     /// Layings the outer iteration took.
     pub layings: usize,
+    /// `g'(v)`, the secant slope of the last two layings (dimensionless), or the slope the
+    /// iteration started with where the first laying was the solution; `None` where
+    /// neither is known. What a converged run hands on for the next one's first step.
+    pub slope: Option<f64>,
 }
 
 /// The steady start of `model` on `rotor` (of `case`, stepped with `num`, `steps_per_rev`
 /// steps a revolution) from the estimate `(v, q)`: the inflow (m/s) and every section's
-/// `Q` (rad). Returns the solver of the last laying, started at its steady state, and the
-/// start; `None` where the solve finds nothing (see the module docs).
+/// `Q` (rad), and a neighbour's slope `g'` for the first step (`None`: the substitution's,
+/// see the module docs). Returns the solver of the last laying, started at its steady
+/// state, and the start; `None` where the solve finds nothing.
 pub fn steady_start(
     case: &RotorCase,
     rotor: &Rotor,
@@ -69,8 +89,9 @@ pub fn steady_start(
     num: &Numerics,
     steps_per_rev: usize,
     (v, q): (f64, Vec<f64>),
+    slope: Option<f64>,
 ) -> Option<(Solver<Rotor>, SteadyStart)> {
-    let tolerance = INFLOW_TOLERANCE * rotor.omega.abs() * rotor.radius;
+    let floor = INFLOW_FLOOR * rotor.omega.abs() * rotor.radius;
     let laid = |v: f64, q: &[f64]| -> Option<(Solver<Rotor>, SteadyState, f64)> {
         let wake = setup::rotor_wake_at(case, rotor, steps_per_rev, v);
         let mut solver = Solver::new(rotor.clone(), model, num.clone(), rotor.rho, wake);
@@ -78,16 +99,24 @@ pub fn steady_start(
         let m = momentum_inflow(state.axial_force, rotor.rho, rotor.disk_area(), rotor.axial_speed);
         m.is_finite().then_some((solver, state, m - v))
     };
+    let first = slope.filter(|s| s.is_finite() && *s != 0.0);
     let (mut v0, mut q) = (v, q);
     let mut v1 = v0;
     let mut g0 = 0.0;
     for layings in 1..=MAX_LAYINGS {
         let (solver, state, g1) = laid(v1, &q)?;
-        if g1.abs() <= tolerance {
-            return Some((solver, SteadyStart { inflow: v1, state, layings }));
+        let secant = layings > 1 && g1 != g0;
+        if g1.abs() <= INFLOW_TOLERANCE * v1.abs() + floor {
+            let slope = if secant { Some((g1 - g0) / (v1 - v0)).filter(|s| s.is_finite()) } else { first };
+            return Some((solver, SteadyStart { inflow: v1, state, layings, slope }));
         }
-        // The substitution's step first, then the secant's.
-        let step = if layings > 1 && g1 != g0 { -g1 * (v1 - v0) / (g1 - g0) } else { g1 };
+        // Newton's step on the neighbour's slope or the substitution's first, then the
+        // secant's.
+        let step = match first {
+            _ if secant => -g1 * (v1 - v0) / (g1 - g0),
+            Some(s) if layings == 1 => -g1 / s,
+            _ => g1,
+        };
         (v0, g0, q) = (v1, g1, state.q);
         v1 += step;
         if !v1.is_finite() {

@@ -257,7 +257,7 @@ impl TrimmedRun {
         let got = achieved(t.target, &r);
         let f = (got - t.value) / t.value.abs();
         let tolerance = t.tolerance.unwrap_or(DEFAULT_TRIM_TOLERANCE);
-        let continuation = self.sim.rotor_system().and_then(|rotor| Continuation::of(rotor, &r));
+        let continuation = self.sim.continuation(&r);
         self.runs.push((self.control, f, r));
         self.steps_before += self.sim.steps_done();
         let max_runs = t.max_iterations.unwrap_or(DEFAULT_TRIM_ITERATIONS) as usize;
@@ -437,7 +437,7 @@ impl TrimmedRun {
     /// trim) its trimmed control and last slope.
     pub fn hand_on(&self) -> (Option<Continuation>, Option<TrimSeed>) {
         let ModelResult::Rotor(r) = self.result() else { return (None, None) };
-        let cont = self.sim.rotor_system().and_then(|rotor| Continuation::of(rotor, &r));
+        let cont = self.sim.continuation(&r);
         let seed = self.outcome.as_ref().filter(|o| o.reached).map(|o| {
             let n = self.runs.len();
             let slope =

@@ -10,7 +10,7 @@ use super::continuation::Continuation;
 use super::engine::{self, Start};
 use super::setup;
 use super::stepper::{Stepper, System};
-use crate::case::result::{ModelResult, VortexPass};
+use crate::case::result::{ModelResult, RotorModelResult, VortexPass};
 use crate::case::{Case, Model, RotorCase, WakeKind, WingCase, DEFAULT_CONVERGENCE_TOLERANCE};
 use crate::rotor::Rotor;
 use crate::solver::{Influence, SolverError};
@@ -61,6 +61,9 @@ pub struct Simulation {
     collective_075r_deg: f64,
     /// Rotor: the layings a solved steady start took (`driver::steady`), if it started so.
     solved_start_layings: Option<u32>,
+    /// Rotor: the solved steady start's last secant slope (`SteadyStart::slope`), handed on
+    /// to a continued run's first laying.
+    solved_start_slope: Option<f64>,
 }
 
 impl Simulation {
@@ -123,7 +126,8 @@ impl Simulation {
             history: History::default(),
             error: None,
             collective_075r_deg: setup::collective_075r_deg(case),
-            solved_start_layings: steady.map(|s| s.layings as u32),
+            solved_start_layings: steady.as_ref().map(|s| s.layings as u32),
+            solved_start_slope: steady.and_then(|s| s.slope),
         })
     }
 
@@ -142,6 +146,7 @@ impl Simulation {
             error: None,
             collective_075r_deg: f64::NAN,
             solved_start_layings: None,
+            solved_start_slope: None,
         })
     }
 
@@ -205,7 +210,8 @@ impl Simulation {
         self.converged_within(self.convergence_tolerance.unwrap_or(DEFAULT_CONVERGENCE_TOLERANCE))
     }
 
-    /// The mean thrust changed by less than `tolerance` over the last two revolutions and
+    /// The mean thrust changed by less than `tolerance` over the last two revolutions (a
+    /// run started at its solved steady state: over its first, against the solution) and
     /// the wake, where it iterates to a fixed point, is there (`WakeModel::settled`: a
     /// semi-empirical wake's laid `C_T` estimated within `tolerance` of its fixed point, as
     /// a shape iterated at a slope near 1 moves the thrust little per revolution while
@@ -396,6 +402,14 @@ impl Simulation {
             System::Rotor(r) => Some(r),
             System::Wing(_) => None,
         }
+    }
+
+    /// What this run, finished with `result`, hands to a neighbouring run
+    /// ([`Continuation::of`], with the solved start's slope); `None` for a wing or a run
+    /// that did not converge.
+    pub fn continuation(&self, result: &RotorModelResult) -> Option<Continuation> {
+        let rotor = self.rotor_system()?;
+        Continuation::of(rotor, result).map(|c| Continuation { inflow_slope: self.solved_start_slope, ..c })
     }
 
     /// Wake filaments now (per model, all blades).

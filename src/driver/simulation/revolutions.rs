@@ -121,6 +121,9 @@ pub(crate) struct Revolutions {
     pub window: Option<Window>,
     means: Vec<f64>,
     relative_changes: Vec<f64>,
+    /// True when the first mean is a solved steady state's ([`Self::seed`]), not a
+    /// revolution's.
+    seeded: bool,
     /// Spanwise averages over the window.
     pub span: SpanAverages,
 }
@@ -142,6 +145,7 @@ impl Revolutions {
     /// measures its first revolution's change against it.
     pub fn seed(&mut self, mean: f64) {
         self.means.push(mean);
+        self.seeded = true;
     }
 
     /// Steps in the window (0 for a wing).
@@ -177,10 +181,16 @@ impl Revolutions {
     /// True when the last two revolutions each changed the window's mean thrust by less
     /// than `tolerance`. Two, not one: in the start transient the mean thrust overshoots,
     /// and one revolution can land next to the previous one on its way back.
+    ///
+    /// A run seeded with its solved steady state ([`Self::seed`]) has no start transient:
+    /// its first revolution is measured against the fixed point itself, and where that
+    /// revolution stays within `tolerance` of it the run has converged after one. Where it
+    /// does not (the march leaves the solved state), the rule of two applies from then on.
     pub fn converged_within(&self, tolerance: f64) -> bool {
         match self.relative_changes.as_slice() {
             [.., a, b] => *a < tolerance && *b < tolerance,
-            _ => false,
+            [a] => self.seeded && *a < tolerance,
+            [] => false,
         }
     }
 }

@@ -248,10 +248,10 @@ impl PrescribedWake {
 }
 
 /// The relative change of a prescribed wake's inflow (or laid `C_T`) at a revolution's end
-/// below which the wake is not laid again ([`PrescribedWake`]'s `after_step`): 1e-9, a
-/// millionth of the presets' convergence tolerance (a case asking for a tolerance under
+/// below which the wake is not laid again ([`PrescribedWake`]'s `after_step`): 1e-6, a
+/// thousandth of the presets' convergence tolerance (a case asking for a tolerance under
 /// it gets its wake's fixed point to this fraction, not to its tolerance).
-pub const HELD: f64 = 1e-9;
+pub const HELD: f64 = 1e-6;
 
 /// Gives every row of `lattice` older than the `shed` rows the blade has shed (rows laid by
 /// a developed start, carrying its guessed circulation) the circulation of the newest shed
