@@ -193,27 +193,56 @@ fn sample_each_direct(at: &LineProbes, segs: &Segments, shed: bool) -> Vec<f64> 
     let (own_shed, other_shed) = at.shed_cores();
     let mut out = vec![0.0; segs.len() * np];
     let mut buf = vec![DVec3::ZERO; segs.len() * nc];
+    // A shed filament's probes as every other blade sees them (`R_bᵀ x`, the points
+    // `on_images` turns), turned once for all the filaments.
+    let others = &at.images[1..];
+    let mut turned = vec![DVec3::ZERO; if shed && other_shed.is_some() { nc * others.len() } else { 0 }];
     for j in 0..at.sections() {
         let v = at.speed[j];
         let nh = pose.n_hat[j];
-        for s in 0..segs.len() {
-            let (a, b, g, rc) = segs.get(s);
-            let col = &mut out[s * np + j * nc..s * np + (j + 1) * nc];
-            if shed {
-                for (k, o) in col.iter_mut().enumerate() {
-                    let p = at.pts[j * nc + k];
-                    let u = on_images(at.images, p, own_shed, other_shed, |y, c| {
-                        biot_savart::segment_velocity(y, a, b, g, c, rc)
-                    });
-                    *o += u.dot(nh) / v;
+        if !turned.is_empty() {
+            for k in 0..nc {
+                for (t, r) in turned[k * others.len()..(k + 1) * others.len()].iter_mut().zip(others) {
+                    *t = r.transpose() * at.pts[j * nc + k];
                 }
-            } else {
-                let own = biot_savart::segment_velocity(at.line[j], a, b, g, OWN_CORE, rc).dot(nh) / v;
-                col.iter_mut().for_each(|o| *o += own);
             }
         }
         if shed {
+            // `on_images` of each filament alone, in its order (blade 0, then the others),
+            // two probes at a time.
+            let no = others.len();
+            let on_images_pair = |s: usize, k: [usize; 2]| -> [DVec3; 2] {
+                let p = k.map(|k| at.pts[j * nc + k]);
+                let mut u = own_shed.map_or([DVec3::ZERO; 2], |c| segs.velocity_pair([s, s], p, c));
+                if let Some(c) = other_shed {
+                    for (b, r) in others.iter().enumerate() {
+                        let w = segs.velocity_pair([s, s], k.map(|k| turned[k * no + b]), c);
+                        u[0] += *r * w[0];
+                        u[1] += *r * w[1];
+                    }
+                }
+                u
+            };
+            for s in 0..segs.len() {
+                let col = &mut out[s * np + j * nc..s * np + (j + 1) * nc];
+                for k in (0..nc).step_by(2) {
+                    let u = on_images_pair(s, [k, (k + 1).min(nc - 1)]);
+                    col[k] += u[0].dot(nh) / v;
+                    if k + 1 < nc {
+                        col[k + 1] += u[1].dot(nh) / v;
+                    }
+                }
+            }
             continue;
+        }
+        // Blade 0's own trailed filaments on its lifting line, two filaments at a time.
+        for s in (0..segs.len()).step_by(2) {
+            let pair = [s, (s + 1).min(segs.len() - 1)];
+            let u = segs.velocity_pair(pair, [at.line[j]; 2], OWN_CORE);
+            for (l, &s) in pair.iter().enumerate().take(if s + 1 < segs.len() { 2 } else { 1 }) {
+                let own = u[l].dot(nh) / v;
+                out[s * np + j * nc..s * np + (j + 1) * nc].iter_mut().for_each(|o| *o += own);
+            }
         }
         let half = pose.t_hat[j] * at.semichord[j];
         for r in &at.images[1..] {

@@ -55,6 +55,7 @@ use crate::wake::biot_savart::Segments;
 use crate::wake::lattice::{group_size, trailed_strength, Cores, ShedLine, WakeLattice};
 use crate::wake::model::RigidWake;
 use glam::DVec3;
+use std::collections::VecDeque;
 use std::ops::Range;
 
 /// The kernels of one wake epoch, for the groups the wake has filled so far.
@@ -79,6 +80,9 @@ pub struct Kernels {
     /// For a model with an implicit near wake ([`super::WakeSampling::implicit_near_wake`]): `a`
     /// plus the near panel's trailed kernel `T_0`, once group 0 is built.
     pub near: Option<Vec<f64>>,
+    /// `T_b` of the next groups to build, computed already ([`steady_known`]), oldest last;
+    /// [`Self::extend`] takes them instead of evaluating them again.
+    pending: VecDeque<Vec<f64>>,
 }
 
 /// A kernel stored column by column (`n` columns of `n N_C`), with the rows of each column
@@ -158,21 +162,35 @@ fn push_shed(row: &[DVec3], s: &[f64], cores: &Cores, end: usize, out: &mut Segm
 /// where the rows do not fill it) and the trailing edge's shed kernel, not the groups'
 /// shed kernels: about half a build's evaluations for USLL and LL. Equal to the kernels'
 /// sum to rounding (`steady_start` tests the fixed point it gives against the march).
-pub(super) fn steady_known(at: &LineProbes, num: &Numerics, rigid: &RigidWake, rows: usize) -> Vec<f64> {
+///
+/// `kernels` are fresh ([`Kernels::new`] for the same blade, wake and epoch): their `S_te`
+/// starts the sum, and they keep the full groups' `T_b` for their own [`Kernels::extend`]
+/// (the march that follows a steady start builds only the groups' shed kernels; the
+/// same `T_b`, so the same bits as building them there).
+pub(super) fn steady_known(
+    kernels: &mut Kernels,
+    at: &LineProbes,
+    num: &Numerics,
+    rigid: &RigidWake,
+    rows: usize,
+) -> Vec<f64> {
     let pose = at.pose;
     let np = at.semichord.len() * at.xi.len();
     let dt = num.dt;
-    let mut sum = if at.sampling.samples_shed() {
-        unit_shed_kernel(at, &num.cores, &pose.te, 0.0, dt)
-    } else {
-        vec![0.0; np * at.semichord.len()]
+    let mut sum = match kernels.shed.first() {
+        Some(s_te) => s_te.values.clone(),
+        None => vec![0.0; np * at.semichord.len()],
     };
+    let keep = kernels.groups.is_empty() && kernels.pending.is_empty();
     let mut ahead = pose.te.clone();
     let mut last = vec![DVec3::ZERO; pose.te.len()];
     for range in crate::wake::lattice::groups(rows.min(num.max_rows), num.merging) {
         rigid.lay_row(&pose.te, range.end, range.end, dt, &mut last);
         let t = unit_trailed_kernel(at, &num.cores, &ahead, &last, 0.5 * (range.start + range.end) as f64);
         sum.iter_mut().zip(&t).for_each(|(s, t)| *s += t);
+        if keep && range.len() == group_size(range.start, num.merging) {
+            kernels.pending.push_back(t);
+        }
         std::mem::swap(&mut ahead, &mut last);
     }
     sum
@@ -196,6 +214,7 @@ impl Kernels {
             combined: Vec::new(),
             new_row: new_row_influence(at, cores),
             near: None,
+            pending: VecDeque::new(),
         }
     }
 
@@ -221,7 +240,10 @@ impl Kernels {
                 break;
             }
             rigid.lay_row(&pose.te, end, end, dt, &mut last);
-            let t = unit_trailed_kernel(at, &num.cores, &ahead, &last, 0.5 * (start + end) as f64);
+            let t = match self.pending.pop_front() {
+                Some(t) => t,
+                None => unit_trailed_kernel(at, &num.cores, &ahead, &last, 0.5 * (start + end) as f64),
+            };
             if start == 0 && at.sampling.implicit_near_wake {
                 self.near = Some(with_near_panel(&self.new_row, &t, np, n));
             }

@@ -118,6 +118,84 @@ fn kernel(p: DVec3, a: DVec3, r0: DVec3, t: SegmentTerms, model: CoreModel) -> D
     c * (t.g * along * t.inv_l2 * k_over_h2 / (n1 * n2))
 }
 
+/// [`kernel`] at two points `p` at once, lane by lane the very same operations (glam's
+/// `dot`, `cross` and products written out in its order), the early returns as selects:
+/// straight-line code over two lanes that LLVM turns into two-lane SIMD (SSE2 natively,
+/// `simd128` in wasm) without reordering anything, so every lane's bits are [`kernel`]'s
+/// (the test `kernel_pair_is_kernel`).
+#[inline(always)]
+fn kernel_pair(p: [DVec3; 2], a: DVec3, r0: DVec3, t: SegmentTerms, model: CoreModel) -> [DVec3; 2] {
+    kernel_lanes(p, [a; 2], [r0; 2], [t; 2], model)
+}
+
+/// [`kernel`] of two segments (`a`, `r0`, `t` per lane) at two points, lane by lane (see
+/// [`kernel_pair`]); a core other than Vatistas' or none runs lane by lane as [`kernel`].
+#[inline(always)]
+fn kernel_lanes(p: [DVec3; 2], a: [DVec3; 2], r0: [DVec3; 2], t: [SegmentTerms; 2], model: CoreModel) -> [DVec3; 2] {
+    match model {
+        CoreModel::Vatistas => kernel_lanes_with(p, a, r0, t, |h2, rc2| 1.0 / (h2 * h2 + rc2 * rc2).sqrt(), true),
+        CoreModel::None => kernel_lanes_with(p, a, r0, t, |h2, _| 1.0 / h2, false),
+        _ => [kernel(p[0], a[0], r0[0], t[0], model), kernel(p[1], a[1], r0[1], t[1], model)],
+    }
+}
+
+/// [`kernel_lanes`] for a core whose `K/h²` is `k_over_h2(h², r_c²)`, cut off where the
+/// kernel cuts it off (`cored`: only where `r_c = 0`, as Vatistas'; else always, the
+/// singular line's).
+#[inline(always)]
+fn kernel_lanes_with(
+    p: [DVec3; 2],
+    a: [DVec3; 2],
+    r0: [DVec3; 2],
+    t: [SegmentTerms; 2],
+    k_over_h2: impl Fn(f64, f64) -> f64,
+    cored: bool,
+) -> [DVec3; 2] {
+    let r1x = [p[0].x - a[0].x, p[1].x - a[1].x];
+    let r1y = [p[0].y - a[0].y, p[1].y - a[1].y];
+    let r1z = [p[0].z - a[0].z, p[1].z - a[1].z];
+    let r2x = [r1x[0] - r0[0].x, r1x[1] - r0[1].x];
+    let r2y = [r1y[0] - r0[0].y, r1y[1] - r0[1].y];
+    let r2z = [r1z[0] - r0[0].z, r1z[1] - r0[1].z];
+    let cx = [r1y[0] * r2z[0] - r2y[0] * r1z[0], r1y[1] * r2z[1] - r2y[1] * r1z[1]];
+    let cy = [r1z[0] * r2x[0] - r2z[0] * r1x[0], r1z[1] * r2x[1] - r2z[1] * r1x[1]];
+    let cz = [r1x[0] * r2y[0] - r2x[0] * r1y[0], r1x[1] * r2y[1] - r2x[1] * r1y[1]];
+    let c2 = [(cx[0] * cx[0]) + (cy[0] * cy[0]) + (cz[0] * cz[0]), (cx[1] * cx[1]) + (cy[1] * cy[1]) + (cz[1] * cz[1])];
+    let n1 = [
+        ((r1x[0] * r1x[0]) + (r1y[0] * r1y[0]) + (r1z[0] * r1z[0])).sqrt(),
+        ((r1x[1] * r1x[1]) + (r1y[1] * r1y[1]) + (r1z[1] * r1z[1])).sqrt(),
+    ];
+    let n2 = [
+        ((r2x[0] * r2x[0]) + (r2y[0] * r2y[0]) + (r2z[0] * r2z[0])).sqrt(),
+        ((r2x[1] * r2x[1]) + (r2y[1] * r2y[1]) + (r2z[1] * r2z[1])).sqrt(),
+    ];
+    let h2 = [c2[0] * t[0].inv_l2, c2[1] * t[1].inv_l2];
+    let k = [k_over_h2(h2[0], t[0].rc2), k_over_h2(h2[1], t[1].rc2)];
+    let d1 = [
+        (r0[0].x * r1x[0]) + (r0[0].y * r1y[0]) + (r0[0].z * r1z[0]),
+        (r0[1].x * r1x[1]) + (r0[1].y * r1y[1]) + (r0[1].z * r1z[1]),
+    ];
+    let d2 = [
+        (r0[0].x * r2x[0]) + (r0[0].y * r2y[0]) + (r0[0].z * r2z[0]),
+        (r0[1].x * r2x[1]) + (r0[1].y * r2y[1]) + (r0[1].z * r2z[1]),
+    ];
+    let along = [d1[0] * n2[0] - d2[0] * n1[0], d1[1] * n2[1] - d2[1] * n1[1]];
+    let scale = [
+        t[0].g * along[0] * t[0].inv_l2 * k[0] / (n1[0] * n2[0]),
+        t[1].g * along[1] * t[1].inv_l2 * k[1] / (n1[1] * n2[1]),
+    ];
+    let lane = |l: usize| {
+        let cut =
+            (!cored || t[l].rc2 == 0.0) && c2[l] <= SINGULAR_CUTOFF * SINGULAR_CUTOFF / (t[l].inv_l2 * t[l].inv_l2);
+        if t[l].inv_l2 == 0.0 || n1[l] == 0.0 || n2[l] == 0.0 || c2[l] == 0.0 || cut {
+            DVec3::ZERO
+        } else {
+            DVec3::new(cx[l] * scale[l], cy[l] * scale[l], cz[l] * scale[l])
+        }
+    };
+    [lane(0), lane(1)]
+}
+
 /// Core factor `K(h)` from `h²` and `r_c²` (documentation and tests; the kernel uses
 /// `K/h²` directly).
 pub fn core_factor(model: CoreModel, h2: f64, rc2: f64) -> f64 {
@@ -270,6 +348,24 @@ impl Segments {
         out
     }
 
+    /// Velocity (m/s) segment `i` alone induces at `p`: [`segment_velocity`] of
+    /// [`Self::get`]'s values, the same bits, without recomputing the segment's constants.
+    #[inline(always)]
+    pub fn velocity_of(&self, i: usize, p: DVec3, model: CoreModel) -> DVec3 {
+        let a = DVec3::new(self.ax[i], self.ay[i], self.az[i]);
+        let b = DVec3::new(self.bx[i], self.by[i], self.bz[i]);
+        kernel(p, a, b - a, self.terms[i], model)
+    }
+
+    /// [`Self::velocity_of`] of segments `i[0]` and `i[1]` at `p[0]` and `p[1]`, two lanes
+    /// at once (the same bits, see `kernel_pair`).
+    #[inline(always)]
+    pub fn velocity_pair(&self, i: [usize; 2], p: [DVec3; 2], model: CoreModel) -> [DVec3; 2] {
+        let a = i.map(|i| DVec3::new(self.ax[i], self.ay[i], self.az[i]));
+        let b = i.map(|i| DVec3::new(self.bx[i], self.by[i], self.bz[i]));
+        kernel_lanes(p, a, [b[0] - a[0], b[1] - a[1]], i.map(|i| self.terms[i]), model)
+    }
+
     /// Segment `i` as `(a, b, gamma, rc)`.
     pub fn get(&self, i: usize) -> (DVec3, DVec3, f64, f64) {
         (
@@ -350,16 +446,27 @@ pub fn induced_on_chord_each(
     for (i, o) in out.chunks_exact_mut(nc).enumerate() {
         let (a, r0, t, is_far) = chord_segment(segs, i, mid, far2);
         if is_far {
-            let u_lo = kernel(p_lo, a, r0, t, model);
-            let u_hi = kernel(p_hi, a, r0, t, model);
+            let [u_lo, u_hi] = kernel_pair([p_lo, p_hi], a, r0, t, model);
             for (ok, &x) in o.iter_mut().zip(xi) {
                 *ok = u_lo * (0.5 - x) + u_hi * (0.5 + x);
             }
         } else {
-            for (ok, &x) in o.iter_mut().zip(xi) {
-                *ok = kernel(mid + half_chord * x, a, r0, t, model);
+            let mut pairs = o.chunks_exact_mut(2).zip(xi.chunks_exact(2));
+            for (ok, x) in &mut pairs {
+                let u = kernel_pair([mid + half_chord * x[0], mid + half_chord * x[1]], a, r0, t, model);
+                ok.copy_from_slice(&u);
+            }
+            if nc % 2 == 1 {
+                out_last(o, xi, |x| kernel(mid + half_chord * x, a, r0, t, model));
             }
         }
+    }
+}
+
+/// Sets the last of `o` to `f` of the last of `xi` (an odd probe count's unpaired probe).
+fn out_last(o: &mut [DVec3], xi: &[f64], f: impl Fn(f64) -> DVec3) {
+    if let (Some(ok), Some(&x)) = (o.last_mut(), xi.last()) {
+        *ok = f(x);
     }
 }
 
@@ -396,5 +503,73 @@ pub fn induced_on_chord(
     }
     for (k, &x) in xi.iter().enumerate() {
         out[k] += u_lo * (0.5 - x) + u_hi * (0.5 + x);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator (xorshift64*), uniform in [-1, 1).
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(2_685_821_657_736_338_717) >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        }
+        fn vec(&mut self) -> DVec3 {
+            DVec3::new(self.next(), self.next(), self.next())
+        }
+    }
+
+    /// The two-lane kernel gives every lane the scalar kernel's bits, for every core model,
+    /// at points anywhere, on the segment's line, at its ends, for segments of no length
+    /// and cores of no radius (the singular cut-off). Expected: bit-equal (to_bits).
+    #[test]
+    fn kernel_pair_is_kernel() {
+        let mut rng = Lcg(0x9e37_79b9_7f4a_7c15);
+        let models = [CoreModel::None, CoreModel::Rankine, CoreModel::Vatistas, CoreModel::LambOseen];
+        let mut checked = 0;
+        for case in 0..4000 {
+            let a = [rng.vec(), rng.vec()];
+            let mut b = [rng.vec(), rng.vec()];
+            if case % 17 == 0 {
+                b[1] = a[1];
+            }
+            let mut p = [rng.vec() * 2.0, rng.vec() * 2.0];
+            match case % 7 {
+                0 => p[0] = a[0] + (b[0] - a[0]) * rng.next(),
+                1 => p[1] = a[1],
+                2 => p[0] = b[0],
+                3 => p[1] = a[1] + (b[1] - a[1]) * (2.0 + rng.next()),
+                _ => {}
+            }
+            let rc = if case % 5 == 0 { 0.0 } else { 0.1 * (1.0 + rng.next()) };
+            let g = rng.next() * 10.0;
+            let r0 = [b[0] - a[0], b[1] - a[1]];
+            let t = [segment_terms(r0[0], g, rc), segment_terms(r0[1], -g, 2.0 * rc)];
+            for model in models {
+                let pair = kernel_lanes(p, a, r0, t, model);
+                let same = kernel_pair(p, a[0], r0[0], t[0], model);
+                for l in 0..2 {
+                    let want = kernel(p[l], a[l], r0[l], t[l], model);
+                    assert_eq!(
+                        pair[l].to_array().map(f64::to_bits),
+                        want.to_array().map(f64::to_bits),
+                        "{case} {model:?} lane {l}"
+                    );
+                    let want0 = kernel(p[l], a[0], r0[0], t[0], model);
+                    assert_eq!(
+                        same[l].to_array().map(f64::to_bits),
+                        want0.to_array().map(f64::to_bits),
+                        "{case} {model:?}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+        assert_eq!(checked, 4000 * 4 * 2);
     }
 }

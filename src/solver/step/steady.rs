@@ -20,8 +20,9 @@
 //! the known wake at unit ring strength `e_m` on every row. On equal rows the step's
 //! kernel sum telescopes (`kernels::steady_known`): the shed kernels of the groups cancel
 //! pairwise and `w_old(e_m)` is every group's trailed kernel plus the trailing edge's shed
-//! kernel, about half of a kernel build's evaluations (the run's first step then builds its
-//! kernels once, and keeps them while the wake is held). `G_j` is the section's steady
+//! kernel, about half of a kernel build's evaluations. The solver keeps those kernels
+//! (the same wake, epoch and pose as its first step's): the run's first step builds only
+//! the groups' shed kernels, and keeps them all while the wake is held. `G_j` is the section's steady
 //! response, `G_j = g1_j Q_j` ([`SectionModel::steady`]: USLL the steady gains of its
 //! rational fits, LL `G = Q`), and the equation is the step's affine equation with the
 //! steady gains in place of one step's and `B` in place of `A`: solved by the same Newton
@@ -47,8 +48,8 @@
 
 use super::Solver;
 use crate::solver::circulation::{solve_steady_circulation, Circulation, Iteration};
-use crate::solver::influence::new_row_influence;
-use crate::solver::kernels::steady_known;
+use crate::solver::kernels::{steady_known, Kernels};
+use crate::solver::loads::kernel_wake;
 use crate::solver::{LiftingSystem, SolverError};
 
 /// A lifting line's steady state on its wake as laid ([`Solver::steady_state`]).
@@ -82,8 +83,9 @@ impl<S: LiftingSystem> Solver<S> {
         let np = n * nc;
         let posed = self.next_pose();
         let at = self.probes_at(&posed);
-        let a = new_row_influence(&at, &self.num.cores);
-        let known = steady_known(&at, &self.num, &rigid, self.wake.len());
+        let mut kernels = Kernels::new(&at, &self.num.cores, &rigid, self.num.dt);
+        let known = steady_known(&mut kernels, &at, &self.num, &rigid, self.wake.len());
+        let a = kernels.new_row.clone();
         let mut b = vec![0.0; n * n];
         for j in 0..n {
             for m in 0..n {
@@ -122,6 +124,11 @@ impl<S: LiftingSystem> Solver<S> {
         let held = Circulation { gamma: gamma.clone(), kf: circ.kf, iterations: circ.iterations };
         let (loads, _, _) = self.loads(&posed.pose, w_old, &a, &held, 1)?;
         let axial_force = self.system.axial_force(&loads);
+        // The march's first step finds its trailed kernels built (the same wake, epoch and
+        // pose), where it takes the kernel path.
+        if kernel_wake(self.num.influence, self.wake_model.as_ref(), self.system.rigid_spin()).is_some() {
+            self.kernels = Some(kernels);
+        }
         Ok(Some(SteadyState { q, gamma, axial_force, iterations: circ.iterations }))
     }
 
