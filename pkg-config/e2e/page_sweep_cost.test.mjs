@@ -31,10 +31,10 @@ async function sweepPrice(p, spec) {
 
 test("a sweep is priced before it starts, asks by Run's rule, shows time left, marks points that did not converge", { timeout: 900_000 }, async () => {
   await withPresetPage("bo105-hover", async (p) => {
-    // A light case of 1 revolution: too short for the convergence test (two changes of the
-    // mean; the lifting lines start at their solved steady state and converge in 2), so
-    // the engine says the points did not converge.
-    await lightenRotorCase(p, { revolutions: "1" });
+    // A light case of half a revolution: too short for the convergence test (a change of
+    // the mean over a revolution; the lifting lines start at their solved steady state
+    // and converge in 1), so the engine says the points did not converge.
+    await lightenRotorCase(p, { revolutions: "0.5" });
     const spec = { parameter: "collective_deg", start: "0", stop: "8", step: "4", models: ["ll", "bemt"] };
     await setSweep(p, spec);
     // The estimate follows the controls: 3 points × 2 models.
@@ -93,7 +93,7 @@ test("a sweep is priced before it starts, asks by Run's rule, shows time left, m
     await waitSweep(p);
 
     // A single run that did not converge: its column marked, a note under the summary.
-    await lightenRotorCase(p, { revolutions: "1" });
+    await lightenRotorCase(p, { revolutions: "0.5" });
     await p.click("#run-btn");
     assert.equal(await waitRunEnd(p), "done");
     const single = await p.evaluate(() => ({
@@ -101,7 +101,7 @@ test("a sweep is priced before it starts, asks by Run's rule, shows time left, m
       heads: [...document.querySelectorAll("#summary-table thead th.not-converged")].map((t) => `${t.textContent} ${getComputedStyle(t, "::after").content}`),
       note: document.querySelector("#summary-converged-note").hidden ? "" : document.querySelector("#summary-converged-note").textContent,
     }));
-    assert.ok(single.nc.length > 0, "1 revolution leaves the run unconverged");
+    assert.ok(single.nc.length > 0, "half a revolution leaves the run unconverged");
     assert.equal(single.heads.length, single.nc.length, `one marked column per unconverged model: ${single.heads}`);
     for (const m of single.nc) assert.ok(single.heads.includes(`${m.toUpperCase()} "not converged"`), `${m}'s column is marked: ${single.heads}`);
     assert.match(single.note, /did not converge/);

@@ -108,7 +108,9 @@ test("units: shown everywhere, typed exactly, the case and the link SI", { timeo
     const yLabels = await a.evaluate(() => Object.fromEntries(Object.entries(window.ulltPage.runPlots.plots).map(([k, p]) => [k, p.spec?.yLabel])));
     assert.deepEqual(yLabels, { a: "thrust T (lbf)", b: "torque Q (lbf·in)", spanA: "Γ (ft²/s)", spanB: "lift (lbf/in)", spanC: "induced angle ε (deg, + down)", spanD: "induced inflow v (ft/s, + down)" });
     const plotted = await a.evaluate((m) => Array.from(window.ulltPage.runPlots.plots.a.u.data[1 + window.ulltPage.runPlots.plots.a.models.indexOf(m)]), models[0]);
-    assert.equal(plotted.at(-1), res[models[0]].thrust_n.at(-1) / LBF, "the thrust curve in lbf");
+    // The models' histories end where each converged (a lifting line started at its solved
+    // steady state after one revolution): past its end a curve has no points.
+    assert.equal(plotted.filter((y) => y != null).at(-1), res[models[0]].thrust_n.at(-1) / LBF, "the thrust curve in lbf");
 
     // Summary cells: the labels name the unit, each cell the SI value over the factor.
     const labels = await a.evaluate(() => Object.fromEntries([...document.querySelectorAll("#summary-table tbody tr")].map((tr) => [tr.dataset.quantity, tr.cells[0].textContent])));
