@@ -4,11 +4,13 @@
 //! it. The expectations are the definition of the fixed point, and the march from the
 //! estimate (`Simulation::new_estimated`, the path before) as the reference:
 //!
-//! * a march started at the solution stays there: every revolution's mean thrust within
-//!   1e-8 of the last (the solve stops within 1e-9 of the tip speed in inflow,
-//!   `INFLOW_TOLERANCE`; bo105-hover's thrust moves by about 2 T/v per unit inflow, so
-//!   the laying's residual moves the thrust by about 1e-7 v_tip/v ≈ 1e-8 relative at
-//!   8°, less at higher loading);
+//! * a march started at the solution stays there: run for 4 revolutions without a
+//!   convergence test, every revolution's mean thrust within 1e-8 of the last (the solve
+//!   stops within `HELD/4` of the inflow, `INFLOW_TOLERANCE`, so the march's own inflow
+//!   moves by less than `HELD` and the wake is held: the march repeats the solved state
+//!   to rounding; were it laid again, the residual would move the thrust by about
+//!   2 × 2.5e-7 relative); with the presets' tolerance the run converges after its first
+//!   revolution, measured against the solved thrust;
 //! * the march from the estimate, run to a tight tolerance (1e-6 a revolution), lands on
 //!   the same thrust within 1e-4 (it approaches geometrically; what it still has to go
 //!   is a few times its last change, summed over the revolutions it did not run);
@@ -52,13 +54,21 @@ fn revolution_changes(r: &RotorModelResult) -> Vec<f64> {
 fn a_march_from_the_solved_state_stays_there() {
     for collective in [0.0, 8.0] {
         let case = shrunk(collective);
+        let mut long = case.clone();
+        long.solver.convergence_tolerance = None;
+        long.solver.revolutions = Some(4.0);
         for model in [Model::Ll, Model::Usll] {
             let r = run(&case, model, false);
-            let changes = revolution_changes(&r);
-            println!("{collective}° {model:?}: {:.3} N, changes {changes:?}", r.mean_last_rev.thrust_n);
             assert!(r.convergence.converged, "{collective}° {model:?} did not converge");
-            assert!(r.mean_last_rev.thrust_n > 0.0);
+            assert_eq!(r.convergence.revolutions_run, 1.0, "{collective}° {model:?}: one revolution from the solution");
+            assert!(r.convergence.last_relative_change.is_some_and(|c| c < 1e-8), "{:?}", r.convergence);
+            let l = run(&long, model, false);
+            let changes = revolution_changes(&l);
+            println!("{collective}° {model:?}: {:.3} N, changes {changes:?}", l.mean_last_rev.thrust_n);
+            assert!(l.mean_last_rev.thrust_n > 0.0);
+            assert_eq!(changes.len(), 3, "4 revolutions run");
             assert!(changes.iter().all(|&c| c < 1e-8), "{collective}° {model:?}: {changes:?}");
+            assert!((l.mean_last_rev.thrust_n - r.mean_last_rev.thrust_n).abs() < 1e-8 * r.mean_last_rev.thrust_n);
         }
     }
 }
