@@ -57,7 +57,7 @@ fn a_march_from_the_solved_state_stays_there() {
         let mut long = case.clone();
         long.solver.convergence_tolerance = None;
         long.solver.revolutions = Some(4.0);
-        for model in [Model::Ll, Model::Usll] {
+        for model in [Model::Ll, Model::Usll, Model::Uvlm] {
             let r = run(&case, model, false);
             assert!(r.convergence.converged, "{collective}° {model:?} did not converge");
             assert_eq!(r.convergence.revolutions_run, 1.0, "{collective}° {model:?}: one revolution from the solution");
@@ -78,7 +78,7 @@ fn the_solved_state_is_where_the_march_from_the_estimate_converges() {
     let mut case = shrunk(8.0);
     case.solver.convergence_tolerance = Some(1e-6);
     case.solver.revolutions = Some(80.0);
-    for model in [Model::Ll, Model::Usll] {
+    for model in [Model::Ll, Model::Usll, Model::Uvlm] {
         let solved = run(&case, model, false);
         let marched = run(&case, model, true);
         let (ts, tm) = (solved.mean_last_rev.thrust_n, marched.mean_last_rev.thrust_n);

@@ -147,7 +147,15 @@ fn rotor_engine(
         let sec = rotor.sections();
         let g0: Vec<f64> =
             (0..q0.len()).map(|j| sec.lift_factor[j] * sec.speed[j] * sec.semichord[j] * q0[j]).collect();
-        let mut surface = Uvlm::new(rotor, setup::chordwise_panels(&case.solver), num, rho, wake)?;
+        let panels = setup::chordwise_panels(&case.solver);
+        if start != Start::Estimated && steady::applies(case) {
+            let solved =
+                steady::surface_steady_start(case, &rotor, panels, &num, st.steps_per_rev, (v0, g0.clone()), slope);
+            if let Some((surface, start)) = solved {
+                return Ok((Box::new(surface), Some(start)));
+            }
+        }
+        let mut surface = Uvlm::new(rotor, panels, num, rho, wake)?;
         if developed {
             surface.start_steady(&g0);
         }

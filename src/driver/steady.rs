@@ -36,7 +36,7 @@
 use super::setup;
 use crate::case::{RotorCase, WakeKind};
 use crate::rotor::Rotor;
-use crate::solver::{Numerics, SectionModel, Solver, SteadyState};
+use crate::solver::{Numerics, SectionModel, Solver, SteadyState, Uvlm};
 use crate::wake::model::{momentum_inflow, HELD};
 
 /// The outer iteration stops when a laying's inflow `v` and its thrust's momentum inflow
@@ -91,24 +91,64 @@ pub fn steady_start(
     (v, q): (f64, Vec<f64>),
     slope: Option<f64>,
 ) -> Option<(Solver<Rotor>, SteadyStart)> {
-    let floor = INFLOW_FLOOR * rotor.omega.abs() * rotor.radius;
-    let laid = |v: f64, q: &[f64]| -> Option<(Solver<Rotor>, SteadyState, f64)> {
+    solve_inflow(rotor, (v, q), slope, |v, q| {
         let wake = setup::rotor_wake_at(case, rotor, steps_per_rev, v);
         let mut solver = Solver::new(rotor.clone(), model, num.clone(), rotor.rho, wake);
         let state = solver.steady_state(q).ok().flatten()?;
+        let next = state.q.clone();
+        Some((solver, state, next))
+    })
+}
+
+/// [`steady_start`] for the lifting surface of `panels` chordwise panels
+/// ([`Uvlm::steady_state`]: its rings' steady state on the wake as laid, one linear solve),
+/// from the inflow `v` and every section's circulation `gamma` (m²/s) of the estimate.
+pub fn surface_steady_start(
+    case: &RotorCase,
+    rotor: &Rotor,
+    panels: usize,
+    num: &Numerics,
+    steps_per_rev: usize,
+    (v, gamma): (f64, Vec<f64>),
+    slope: Option<f64>,
+) -> Option<(Uvlm<Rotor>, SteadyStart)> {
+    solve_inflow(rotor, (v, gamma), slope, |v, gamma| {
+        let wake = setup::rotor_wake_at(case, rotor, steps_per_rev, v);
+        let mut surface = Uvlm::new(rotor.clone(), panels, num.clone(), rotor.rho, wake).ok()?;
+        let axial_force = surface.steady_state(gamma)?;
+        let g = surface.gamma();
+        let state = SteadyState { q: Vec::new(), gamma: g.clone(), axial_force, iterations: 0 };
+        Some((surface, state, g))
+    })
+}
+
+/// The outer iteration of the module docs on `m(T(v)) = v`, each laying by `laid(v, start)`:
+/// the engine on the wake laid at `v`, its steady state, and the start of the next laying.
+fn solve_inflow<E>(
+    rotor: &Rotor,
+    (v, start): (f64, Vec<f64>),
+    slope: Option<f64>,
+    laid: impl Fn(f64, &[f64]) -> Option<(E, SteadyState, Vec<f64>)>,
+) -> Option<(E, SteadyStart)> {
+    let floor = INFLOW_FLOOR * rotor.omega.abs() * rotor.radius;
+    let residual = |v: f64, state: &SteadyState| {
         let m = momentum_inflow(state.axial_force, rotor.rho, rotor.disk_area(), rotor.axial_speed);
-        m.is_finite().then_some((solver, state, m - v))
+        m - v
     };
     let first = slope.filter(|s| s.is_finite() && *s != 0.0);
-    let (mut v0, mut q) = (v, q);
+    let (mut v0, mut q) = (v, start);
     let mut v1 = v0;
     let mut g0 = 0.0;
     for layings in 1..=MAX_LAYINGS {
-        let (solver, state, g1) = laid(v1, &q)?;
+        let (engine, state, next) = laid(v1, &q)?;
+        let g1 = residual(v1, &state);
+        if !g1.is_finite() {
+            return None;
+        }
         let secant = layings > 1 && g1 != g0;
         if g1.abs() <= INFLOW_TOLERANCE * v1.abs() + floor {
             let slope = if secant { Some((g1 - g0) / (v1 - v0)).filter(|s| s.is_finite()) } else { first };
-            return Some((solver, SteadyStart { inflow: v1, state, layings, slope }));
+            return Some((engine, SteadyStart { inflow: v1, state, layings, slope }));
         }
         // Newton's step on the neighbour's slope or the substitution's first, then the
         // secant's.
@@ -117,7 +157,7 @@ pub fn steady_start(
             Some(s) if layings == 1 => -g1 / s,
             _ => g1,
         };
-        (v0, g0, q) = (v1, g1, state.q);
+        (v0, g0, q) = (v1, g1, next);
         v1 += step;
         if !v1.is_finite() {
             return None;

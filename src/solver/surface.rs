@@ -272,6 +272,18 @@ impl WakeKernels {
         }
     }
 
+    /// Column `s` of `Σ_i K_i` (`np` values): the normal velocity at the collocation points
+    /// of every built ring row at unit strength on section `s`.
+    pub(super) fn column_sum(&self, s: usize, np: usize) -> Vec<f64> {
+        let mut w = vec![0.0; np];
+        for kernel in &self.rows {
+            for (wp, kp) in w.iter_mut().zip(&kernel[s * np..(s + 1) * np]) {
+                *wp += kp;
+            }
+        }
+        w
+    }
+
     /// The known wake's normal velocity at the `np` collocation points: `Σ_i K_i G_i` over
     /// the rows of `wake` (kernels built for every row).
     pub(super) fn apply(&self, wake: &WakeLattice, np: usize) -> Vec<f64> {

@@ -274,6 +274,19 @@ impl<S: LiftingSystem> Uvlm<S> {
     /// first step sees no start. Returns false (and changes nothing) where the wake has no
     /// start layout or keeps every row.
     pub fn start_steady(&mut self, gamma: &[f64]) -> bool {
+        if !self.lay_developed(gamma) {
+            return false;
+        }
+        // The start layout is the wake as the next step sees it (one step behind the pose
+        // at t = 0): summed directly, so the kernels are built from step 1's geometry.
+        let w = self.direct_wake_influence();
+        self.rings = self.solve_rings(&self.pose.clone(), &w);
+        true
+    }
+
+    /// Lays the developed wake of [`Self::start_steady`] (every row `gamma`), the rings
+    /// left as they are; false where there is no developed start.
+    fn lay_developed(&mut self, gamma: &[f64]) -> bool {
         let Some(rigid) = developed_layout(self.wake_model.as_ref(), self.step, self.num.max_rows) else {
             return false;
         };
@@ -282,11 +295,80 @@ impl<S: LiftingSystem> Uvlm<S> {
         }
         let shed = self.surface.shed_line();
         lay_developed_wake(&mut self.wake, &shed, gamma, &rigid, self.num.max_rows, self.num.dt);
-        // The start layout is the wake as the next step sees it (one step behind the pose
-        // at t = 0): summed directly, so the kernels are built from step 1's geometry.
-        let w = self.direct_wake_influence();
-        self.rings = self.solve_rings(&self.pose.clone(), &w);
         true
+    }
+
+    /// The surface's steady state on its wake as the wake model lays it, solved at once:
+    /// the lifting lines' [`super::Solver::steady_state`] for the lifting surface. A steady
+    /// rotor on a rigid wake (no pitch or flap harmonics) settles where every kept wake row
+    /// carries the trailing-edge rings' strengths `g = E Γ` (`E` picks ring `M − 1` of each
+    /// section) and the rings `Γ` solve the step's tangency on that wake:
+    ///
+    /// `A Γ = r − W g`, `r_p = −V_p Q_kin(ξ_p)`, `W = Σ_i K_i + C`,
+    ///
+    /// with `K_i` the ring row kernels (the march's, built here for its first step and
+    /// kept) and `C` the oldest ring's closing filament taken out, as the developed wake
+    /// lacks it ([`Self::wake_influence`]). With `A`'s factors that is `n` unknowns,
+    /// `(I + E A⁻¹ W) g = E A⁻¹ r`, then `Γ = A⁻¹ (r − W g)`. The rings, the rows and
+    /// the loads are left at the solution (the loads' `∂Γ/∂t` is 0 there), so a march
+    /// from it stays there to rounding. Returns the axial force (N) of that state;
+    /// `None` where the wake has no developed start, the kernel path is off, or the
+    /// equation is singular.
+    pub fn steady_state(&mut self, gamma_start: &[f64]) -> Option<f64> {
+        let rigid = kernel_wake(self.num.influence, self.wake_model.as_ref(), self.system.rigid_spin())?;
+        if !self.lay_developed(gamma_start) {
+            return None;
+        }
+        let (n, m) = (self.surface.n, self.surface.m);
+        let np = n * m;
+        // The first step's pose and kernels, as `step` builds them.
+        let mut pose = self.pose.clone();
+        self.system.pose(self.num.dt, &mut pose);
+        if let Some(r) = self.turn(1) {
+            self.surface = self.body.rotated(r);
+        }
+        let mut k = WakeKernels::new(rigid.epoch);
+        let frame = BodyFrame {
+            body: &self.body,
+            back: self.turn(1).map(|r| r.transpose()),
+            images: self.system.images(),
+            core_model: self.num.core_model,
+            cores: &self.num.cores,
+        };
+        k.extend(&frame, &self.wake);
+        // W's columns: every row at unit strength on section s, the closing filament out.
+        let mut cols: Vec<Vec<f64>> = (0..n).map(|s| k.column_sum(s, np)).collect();
+        if !self.wake.has_starting_vortex() {
+            for (s, col) in cols.iter_mut().enumerate() {
+                self.remove_closing_filament_of(s, col);
+            }
+        }
+        let r = self.solve_rings(&pose, &vec![0.0; np]);
+        let a_inv_w: Vec<Vec<f64>> = cols.iter().map(|c| self.lu.solve(c)).collect();
+        let mut sys = vec![0.0; n * n];
+        for j in 0..n {
+            for s in 0..n {
+                sys[j * n + s] = f64::from(j == s) + a_inv_w[s][j * m + m - 1];
+            }
+        }
+        let rhs: Vec<f64> = (0..n).map(|j| r[j * m + m - 1]).collect();
+        let g = LuFactors::new(sys, n)?.solve(&rhs);
+        if g.iter().any(|x| !x.is_finite()) {
+            self.restore_surface();
+            return None;
+        }
+        let rings: Vec<f64> = (0..np).map(|p| r[p] - (0..n).map(|s| g[s] * a_inv_w[s][p]).sum::<f64>()).collect();
+        for row in &mut self.wake.rows {
+            row.gamma.copy_from_slice(&g);
+        }
+        self.rings = rings.clone();
+        let w: Vec<f64> = (0..np).map(|p| (0..n).map(|s| cols[s][p] * g[s]).sum()).collect();
+        let loads = self.loads(&pose, &w, &rings, 1).ok();
+        self.restore_surface();
+        self.kernels = Some(k);
+        let loads = loads?;
+        let axial = self.system.axial_force(&loads);
+        axial.is_finite().then_some(axial)
     }
 
     /// Chordwise panels per section.
@@ -376,6 +458,22 @@ impl<S: LiftingSystem> Uvlm<S> {
         }
         self.kernels = Some(k);
         w
+    }
+
+    /// [`Self::remove_closing_filament`] of a last row of unit strength on section `s`
+    /// alone (the others 0), added to `w`.
+    fn remove_closing_filament_of(&self, s: usize, w: &mut [f64]) {
+        let last = self.wake.rows.back().expect("not empty");
+        let age = self.wake.len() as f64;
+        let cm = self.num.core_model;
+        let rc = self.num.cores.shed(s, age);
+        for (p, wp) in w.iter_mut().enumerate() {
+            let x = self.surface.colloc[p];
+            let u = on_images(self.system.images(), x, Some(OWN_CORE), Some(cm), |y, core| {
+                biot_savart::segment_velocity(y, last.pos[s], last.pos[s + 1], 1.0, core, rc)
+            });
+            *wp += u.dot(self.surface.normal[p]);
+        }
     }
 
     /// Adds to `w` the oldest ring's closing filament taken out (−G along `j → j+1`): a wake
