@@ -32,6 +32,10 @@
 //! march from it stays there to rounding) and give the histories. Where the solve finds
 //! nothing (a laying whose thrust is not finite, a steady equation Newton cannot solve, no
 //! convergence in [`MAX_LAYINGS`]) the run starts from the estimate as before.
+//!
+//! The lifting surface is started the same way ([`surface_steady_start`]): its rings'
+//! steady state on a wake as laid is one linear solve (`Uvlm::steady_state`), inside the
+//! same outer iteration (`solve_inflow`).
 
 use super::setup;
 use crate::case::{RotorCase, WakeKind};
@@ -56,8 +60,9 @@ pub const INFLOW_FLOOR: f64 = 1e-12;
 /// rotors; the cost model prices every one (`driver::cost`).
 pub const MAX_LAYINGS: usize = 12;
 
-/// True where a rotor run's lifting lines start at their solved steady state: a prescribed
-/// wake and no pitch or flap harmonics (every step of the settled run the same).
+/// True where a rotor run's lifting lines (and lifting surface) start at their solved
+/// steady state: a prescribed wake and no pitch or flap harmonics (every step of the
+/// settled run the same).
 pub fn applies(case: &RotorCase) -> bool {
     case.solver.wake == WakeKind::Prescribed && setup::excitation_per_rev(case).is_empty()
 }

@@ -308,7 +308,7 @@ impl<S: LiftingSystem> Uvlm<S> {
     ///
     /// with `K_i` the ring row kernels (the march's, built here for its first step and
     /// kept) and `C` the oldest ring's closing filament taken out, as the developed wake
-    /// lacks it ([`Self::wake_influence`]). With `A`'s factors that is `n` unknowns,
+    /// lacks it (`Self::wake_influence`). With `A`'s factors that is `n` unknowns,
     /// `(I + E A⁻¹ W) g = E A⁻¹ r`, then `Γ = A⁻¹ (r − W g)`. The rings, the rows and
     /// the loads are left at the solution (the loads' `∂Γ/∂t` is 0 there), so a march
     /// from it stays there to rounding. Returns the axial force (N) of that state;
