@@ -131,8 +131,11 @@ test("units: shown everywhere, typed exactly, the case and the link SI", { timeo
     const head = hist[0].split(",");
     assert.ok(head.includes(`${models[0]}_thrust_lbf`) && head.includes(`${models[0]}_torque_lbf_in`) && head.includes(`${models[0]}_power_hp`), hist[0]);
     assert.ok(!head.some((h) => /_(n|nm|w)$/.test(h)), `no SI column: ${hist[0]}`);
-    const last = hist.at(-2).split(",");
-    assert.equal(Number(last[head.indexOf(`${models[0]}_thrust_lbf`)]), res[models[0]].thrust_n.at(-1) / LBF);
+    // The last row that has this model's cell (a history that ends before the others' leaves
+    // its cells empty past its end).
+    const col = head.indexOf(`${models[0]}_thrust_lbf`);
+    const last = hist.slice(1).map((l) => l.split(",")).filter((r) => r[col] !== undefined && r[col] !== "").at(-1);
+    assert.equal(Number(last[col]), res[models[0]].thrust_n.at(-1) / LBF);
     const span = (await download(a, "#export-span-csv-btn")).split("\n");
     assert.equal(span[1], "model,r_over_radius,r_in,circulation_ft2_s,lift_lbf_per_in,induced_angle_deg,induced_inflow_ft_s,thrust_lbf_per_in,torque_lbf_in_per_in");
     const json = JSON.parse(await download(a, "#export-json-btn"));
