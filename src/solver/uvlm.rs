@@ -328,14 +328,7 @@ impl<S: LiftingSystem> Uvlm<S> {
             self.surface = self.body.rotated(r);
         }
         let mut k = WakeKernels::new(rigid.epoch);
-        let frame = BodyFrame {
-            body: &self.body,
-            back: self.turn(1).map(|r| r.transpose()),
-            images: self.system.images(),
-            core_model: self.num.core_model,
-            cores: &self.num.cores,
-        };
-        k.extend(&frame, &self.wake);
+        k.extend(&self.body_frame(1), &self.wake);
         // W's columns: every row at unit strength on section s, the closing filament out.
         let mut cols: Vec<Vec<f64>> = (0..n).map(|s| k.column_sum(s, np)).collect();
         if !self.wake.has_starting_vortex() {
@@ -352,7 +345,7 @@ impl<S: LiftingSystem> Uvlm<S> {
             }
         }
         let rhs: Vec<f64> = (0..n).map(|j| r[j * m + m - 1]).collect();
-        let g = LuFactors::new(sys, n)?.solve(&rhs);
+        let g = LuFactors::new(sys, n).map_or_else(|| vec![f64::NAN; n], |lu| lu.solve(&rhs));
         if g.iter().any(|x| !x.is_finite()) {
             self.restore_surface();
             return None;
@@ -424,6 +417,18 @@ impl<S: LiftingSystem> Uvlm<S> {
         w.iter().enumerate().map(|(p, w)| w / self.system.sections().speed[p / m]).collect()
     }
 
+    /// The body's frame for the ring-row kernels at step `step` (the wake turned back by
+    /// `Ω t_step` into it).
+    fn body_frame(&self, step: usize) -> BodyFrame<'_> {
+        BodyFrame {
+            body: &self.body,
+            back: self.turn(step).map(|r| r.transpose()),
+            images: self.system.images(),
+            core_model: self.num.core_model,
+            cores: &self.num.cores,
+        }
+    }
+
     /// The turn of the pose at step `step` (`Ω t`) as a rotation; `None` for a wing.
     fn turn(&self, step: usize) -> Option<DMat3> {
         (self.spin != 0.0).then(|| rotation_z(self.spin * step as f64 * self.num.dt))
@@ -444,14 +449,7 @@ impl<S: LiftingSystem> Uvlm<S> {
             Some(k) if k.epoch == rigid.epoch => k,
             _ => WakeKernels::new(rigid.epoch),
         };
-        let frame = BodyFrame {
-            body: &self.body,
-            back: self.turn(step).map(|r| r.transpose()),
-            images: self.system.images(),
-            core_model: self.num.core_model,
-            cores: &self.num.cores,
-        };
-        k.extend(&frame, &self.wake);
+        k.extend(&self.body_frame(step), &self.wake);
         let mut w = k.apply(&self.wake, np);
         if !self.wake.has_starting_vortex() {
             self.remove_closing_filament(&mut w);
