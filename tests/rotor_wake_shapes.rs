@@ -104,11 +104,13 @@ fn a_shape_not_in_the_table_is_refused_with_the_known_names() {
 }
 
 /// A shape that rolls its tip side into one tip vortex reports where it splits and what
-/// the tip vortex carries (issue 24 item 1): the split is the peak of the rotor's BEMT
-/// loading (`driver::setup::split_circulation`, `Γ = L'/(ρW)` per annulus: the BEMT
-/// result's circulation), held for the run, and the circulation is the lifting line's
-/// bound circulation there at the last step; the helix and BEMT report none. Exact: the
-/// definitions.
+/// the tip vortex carries (issue 24 item 1): the split is where the rotor's BEMT loading
+/// peaks (`driver::setup::split_circulation`, `Γ = L'/(ρW)` per annulus: the BEMT result's
+/// circulation) between two sections, the vertex of the parabola through its peak
+/// section and their neighbours (`wake::model::peak_position`), held for the run: the
+/// section before it and the share toward the next; radius and circulation are the
+/// lifting line's at the last step interpolated by the share. The helix and BEMT report
+/// none. Exact: the definitions.
 #[test]
 fn a_tip_split_shape_reports_its_split_and_tip_vortex() {
     for shape in ROTOR_WAKE_SHAPES {
@@ -123,12 +125,18 @@ fn a_tip_split_shape_reports_its_split_and_tip_vortex() {
         };
         assert!(shape.tip_split, "{}: reports a tip vortex it does not roll up", shape.name);
         let g = &bemt.circulation_m2_s;
-        let peak = (0..g.len()).fold(0, |best, j| if g[j].abs() > g[best].abs() { j } else { best });
-        assert_eq!(tip.split_section as usize, peak, "{}", shape.name);
-        assert_eq!(tip.split_r_m, line.r_m[peak]);
-        assert_eq!(tip.circulation_m2_s, line.circulation_m2_s[peak]);
+        let p = (0..g.len()).fold(0, |best, j| if g[j].abs() > g[best].abs() { j } else { best });
+        let (a, b, c) = (g[p - 1].abs(), g[p].abs(), g[p + 1].abs());
+        let at = p as f64 + 0.5 * (a - c) / (a - 2.0 * b + c);
+        let (q, s) = (at.floor() as usize, at - at.floor());
+        assert_eq!(tip.split_section as usize, q, "{}", shape.name);
+        assert!((tip.split_share - s).abs() < 1e-12, "{}: share {} against {s}", shape.name, tip.split_share);
+        assert!(s > 0.0 && s < 1.0, "this rotor's peak lies between two sections: {s}");
+        let between = |v: &[f64]| (1.0 - s) * v[q] + s * v[q + 1];
+        assert!((tip.split_r_m - between(&line.r_m)).abs() < 1e-12);
+        assert!((tip.circulation_m2_s - between(&line.circulation_m2_s)).abs() < 1e-12);
         println!(
-            "{}: split at section {peak} (r {:.3} m), tip vortex {:.3} m²/s",
+            "{}: split {at:.3} sections (r {:.3} m), tip vortex {:.3} m²/s",
             shape.name, tip.split_r_m, tip.circulation_m2_s
         );
     }

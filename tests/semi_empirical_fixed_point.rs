@@ -50,17 +50,22 @@ fn a_converged_kocurek_tangler_shape_is_at_its_fixed_point() {
     assert!(gap < tolerance, "last laying {gap:e} off the result's C_T");
 }
 
-/// `tests/hover_wake_grid.rs`'s 5-bladed rotor of aspect ratio 5, untwisted, at 12°
-/// (12 sections, 10° steps, 8 wake revolutions, LL, Landgrebe's shape): the rotor's mean
-/// `C_T` falls steeply across the laid `C_T` there (the previous tip vortex 0.06 chords
-/// under the next blade), and the layings wander without settling.
+/// An untwisted 3-bladed rotor of aspect ratio 8 at 4° (12 sections, 10° steps, 8 wake
+/// revolutions, LL, Landgrebe's shape): the rotor's mean `C_T` falls steeply across the
+/// laid `C_T` there (the previous tip vortex about a tenth of a chord under the next
+/// blade), and the march's layings wander without settling (from 0.00215 to 0.00477
+/// over the last eight). Until the split between tip vortex and sheet lay between two
+/// sections (`SemiEmpiricalShape::share`) this test took `tests/hover_wake_grid.rs`'s
+/// 5-bladed rotor of aspect ratio 5 at 12°, whose march wandered between 0.0073 and
+/// 0.0155; with the split shared its march converges in 11 revolutions at 0.015312, the
+/// fixed point the direct solve finds (0.0153125).
 fn wandering_rotor(revolutions: f64) -> ullt::case::Case {
     let mut c = rotor_preset("bo105-hover");
     let r = c.rotor.radius_m;
-    c.rotor.blades = 5;
-    c.rotor.chord_m = Some(r / 5.0);
+    c.rotor.blades = 3;
+    c.rotor.chord_m = Some(r / 8.0);
     c.rotor.twist_deg_per_m = Some(0.0);
-    c.operation.collective_deg = Some(12.0);
+    c.operation.collective_deg = Some(4.0);
     c.solver.models = vec![Model::Ll];
     c.solver.sections = 12;
     c.solver.azimuth_step_deg = Some(10.0);
@@ -73,8 +78,8 @@ fn wandering_rotor(revolutions: f64) -> ullt::case::Case {
 
 #[test]
 fn a_march_that_finds_no_fixed_point_stops_at_the_cap_naming_it() {
-    // Before: "converged" in 15 revolutions on a laying of 0.00734 where the rotor
-    // returned 0.0155. Now the stop names the spread of the layings and the passage. The
+    // Before the stop looked at the residual, the 5-bladed rotor this test took then
+    // "converged" in 15 revolutions on a laying of 0.00734 where it returned 0.0155. The stop names the spread of the layings and the passage. The
     // march from the estimate (`Simulation::new_estimated`): its iteration wanders.
     let case = wandering_rotor(30.0);
     let mut sim = ullt::driver::Simulation::new_estimated(&case, Model::Ll).unwrap();
@@ -94,10 +99,10 @@ fn a_march_that_finds_no_fixed_point_stops_at_the_cap_naming_it() {
 
 #[test]
 fn the_same_rotor_solved_at_its_steady_state_has_a_fixed_point() {
-    // The march's layings wander between C_T 0.0073 and 0.0155 because each revolution
+    // The march's layings wander (C_T 0.00215 to 0.00477) because each revolution
     // keeps rows shed on older layings; solved directly (`driver::steady`: every laying
     // exact, a secant on one variable) the same rotor has a fixed point, the laying its
-    // rotor returns within 1e-6, with the previous tip vortex under a tenth of a chord
+    // rotor returns within 1e-6 (0.0029432), with the previous tip vortex 0.15 chords
     // from the blade, which the result reports (`closest_vortex_pass`) as closer than a
     // lifting line resolves.
     let case = wandering_rotor(30.0);

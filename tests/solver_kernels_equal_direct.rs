@@ -92,6 +92,15 @@ fn kernel_samples_equal_direct_sums() {
                 worst = worst.max(gap);
                 assert!(gap < 1e-10, "{name} {model:?} after {stop} steps: kernels differ by {gap:e}");
             }
+            if let ullt::case::result::ModelResult::Rotor(r) = sim.result() {
+                // Landgrebe's and Kocurek & Tangler's shapes split between two sections
+                // here: the lattice is laid twice (`WakeLattice::share`).
+                if let Some(t) =
+                    r.tip_vortex.as_deref().filter(|_| name.contains("landgrebe") || name.contains("kocurek"))
+                {
+                    assert!(t.split_share > 0.0 && t.split_share < 1.0, "{name}: split share {}", t.split_share);
+                }
+            }
             println!("{name} {model:?}: largest relative gap kernels vs direct {worst:.2e}");
         }
     }

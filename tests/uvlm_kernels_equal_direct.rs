@@ -87,3 +87,33 @@ fn lu_solve_solves_the_system() {
     assert!(res < 1e-12);
     assert!(LuFactors::new(vec![1.0, 2.0, 2.0, 4.0], 2).is_none(), "singular");
 }
+
+/// A rotor on Landgrebe's shape split between two sections (`SemiEmpiricalShape::share`:
+/// the lattice laid twice, the rings with a corner on the split node blended in the
+/// kernels, the filaments doubled in the direct sums): the kernels still give the direct
+/// sums' numbers, the developed wake's closing filaments taken out on both layings.
+#[test]
+fn kernels_equal_direct_sums_on_a_split_shared_between_two_sections() {
+    let mut c = rotor_preset("bo105-hover");
+    c.solver.sections = 8;
+    c.solver.chordwise_panels = Some(2);
+    c.solver.azimuth_step_deg = Some(10.0);
+    c.solver.wake_revolutions = Some(2.0);
+    c.solver.revolutions = Some(2.0);
+    c.solver.models = vec![Model::Uvlm];
+    c.solver.prescribed_wake = Some(ullt::case::PrescribedShape::new("landgrebe"));
+    let case = Case::Rotor(c);
+    let mut sim = Simulation::new(&case, Model::Uvlm).unwrap();
+    let mut worst: f64 = 0.0;
+    for _ in 0..40 {
+        let k = sim.known_wake_influence(Influence::Kernels);
+        let d = sim.known_wake_influence(Influence::Direct);
+        worst = worst.max(relative_gap(&k, &d));
+        sim.advance(1).unwrap();
+    }
+    let ullt::case::result::ModelResult::Rotor(r) = sim.result() else { panic!("a rotor result") };
+    let share = r.tip_vortex.as_ref().expect("Landgrebe's shape splits").split_share;
+    println!("split share {share:.3}: kernels vs direct, worst {worst:.2e}");
+    assert!(share > 0.0 && share < 1.0, "the split lies between two sections: {share}");
+    assert!(worst < 1e-12, "{worst}");
+}

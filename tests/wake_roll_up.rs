@@ -26,7 +26,7 @@ fn a_row_rolls_each_band_into_its_centroid_of_trailed_vorticity() {
     let pos: Vec<DVec3> = (0..6).map(|k| DVec3::new(k as f64, 0.1 * k as f64, 0.0)).collect();
     let gamma = vec![1.0, 2.0, 3.0, 4.0, 1.0];
     let vel: Vec<DVec3> = (0..6).map(|k| DVec3::new(0.0, 0.0, -(k as f64))).collect();
-    let mut row = WakeRow { pos: pos.clone(), vel_prev: Some(vel.clone()), rate: Some(vel.clone()), gamma };
+    let mut row = WakeRow { pos: pos.clone(), vel_prev: Some(vel.clone()), rate: Some(vel.clone()), gamma, alt: None };
     RollUp { peak_section: 3, root_bands: 1, blades: 2 }.apply(&mut row);
     // Trailed strengths G_{k-1} - G_k: node 0: -1, 1: -1, 2: -1, 3: -1, 4: +3, 5: +1.
     // Inboard band 0..=3 (sign -, weights 1 each): centroid of nodes 0-3. Tip band 4..6
@@ -44,7 +44,8 @@ fn a_row_rolls_each_band_into_its_centroid_of_trailed_vorticity() {
     assert!((row.rate.as_ref().unwrap()[4] - tip_velocity).length() < 1e-15);
     // A band whose nodes trail of both signs is weighted by the band's sign only: node 4
     // of 0..=4 trails +3, against -4 in all, so it takes no weight.
-    let mut row = WakeRow { pos: pos.clone(), vel_prev: None, rate: None, gamma: vec![1.0, 2.0, 3.0, 4.0, 1.0] };
+    let mut row =
+        WakeRow { pos: pos.clone(), vel_prev: None, rate: None, gamma: vec![1.0, 2.0, 3.0, 4.0, 1.0], alt: None };
     RollUp { peak_section: 4, root_bands: 1, blades: 2 }.apply(&mut row);
     assert!((row.pos[4] - inboard).length() < 1e-15, "{:?}", row.pos[4]);
     assert_eq!(row.pos[5], pos[5], "a one-node tip band stays where it is");

@@ -316,7 +316,14 @@ pub struct TipVortex {
     /// The split section (0-based from the root): the trailed vorticity outboard of it rolls
     /// into the tip vortex.
     pub split_section: u32,
-    /// The radius (m) of that section's centre.
+    /// How far the split lies toward the next section (0 to 1; a semi-empirical shape's
+    /// fractional split, `wake::model::SemiEmpiricalShape::share`; 0 for the free wakes):
+    /// that share of the trailed vorticity between the two sections rides the inboard
+    /// sheet, and the radius and circulation below are interpolated by it.
+    #[serde(default)]
+    pub split_share: f64,
+    /// The radius (m) of the split: the split section's centre, toward the next one's by
+    /// the share.
     pub split_r_m: f64,
     /// The bound circulation at the split at the last step (m²/s): what the tip vortex
     /// carries (the circulation falls from it to zero at the tip).

@@ -19,8 +19,8 @@ use crate::solver::{Influence, LiftingSystem, Numerics, SectionModel};
 use crate::wake::biot_savart::CoreModel;
 use crate::wake::lattice::{Cores, Merging, CORE_GROWTH_ALPHA};
 use crate::wake::model::{
-    peak_section, rotor_wake_shape, FreeWake, LandgrebeRotor, MomentumInflow, PrescribedWake, RelaxedWake, RollUp,
-    RotorWakeInputs, WakeModel, DEFAULT_ROTOR_WAKE_SHAPE, ROOT_BANDS,
+    peak_position, peak_section, rotor_wake_shape, FreeWake, LandgrebeRotor, MomentumInflow, PrescribedWake,
+    RelaxedWake, RollUp, RotorWakeInputs, WakeModel, DEFAULT_ROTOR_WAKE_SHAPE, ROOT_BANDS,
 };
 use crate::wake::tree::TreeSettings;
 use crate::wing::{Planform, Wing, WingInput};
@@ -357,19 +357,25 @@ pub fn free_wake_method(case: &RotorCase) -> FreeWakeMethod {
     case.solver.free_wake_method.unwrap_or(FreeWakeMethod::TimeMarching)
 }
 
-/// The section whose circulation a rotor case's wake carries in its tip vortex (the split,
-/// [`LandgrebeRotor::peak_section`]): a prescribed shape that rolls its tip side up
-/// ([`crate::wake::model::RotorWakeShape::tip_split`]), the relaxed free wake and the
-/// rolled-up time-marched free wake; `None` for the helix and the full lattice.
-pub fn tip_vortex_split(case: &RotorCase, rotor: &Rotor) -> Option<usize> {
-    let splits = match case.solver.wake {
+/// Where a rotor case's wake splits into tip vortex and inboard vorticity, as
+/// `(section, share)`: the tip vortex carries `(1 − share)` of that section's circulation
+/// and `share` of the next one's. A prescribed shape that rolls its tip side up
+/// ([`crate::wake::model::RotorWakeShape::tip_split`]) splits at
+/// [`LandgrebeRotor::peak_position`] (its whole part and the rest,
+/// [`crate::wake::model::SemiEmpiricalShape::share`]); the relaxed free wake and the
+/// rolled-up time-marched free wake at [`LandgrebeRotor::peak_section`], share 0; `None`
+/// for the helix and the full lattice.
+pub fn tip_vortex_split(case: &RotorCase, rotor: &Rotor) -> Option<(usize, f64)> {
+    let l = landgrebe_rotor(case, rotor);
+    match case.solver.wake {
         WakeKind::Prescribed => {
             let name = case.solver.prescribed_wake.as_ref().map_or(DEFAULT_ROTOR_WAKE_SHAPE, |s| s.name());
-            rotor_wake_shape(name).is_some_and(|s| s.tip_split)
+            let q = l.peak_position.floor();
+            rotor_wake_shape(name).is_some_and(|s| s.tip_split).then_some((q as usize, l.peak_position - q))
         }
-        WakeKind::Free => free_wake_method(case) == FreeWakeMethod::Relaxation || free_wake_roll_up(case),
-    };
-    splits.then(|| landgrebe_rotor(case, rotor).peak_section)
+        WakeKind::Free => (free_wake_method(case) == FreeWakeMethod::Relaxation || free_wake_roll_up(case))
+            .then_some((l.peak_section, 0.0)),
+    }
 }
 
 /// What a semi-empirical wake (Landgrebe's, Kocurek & Tangler's) needs of a rotor:
@@ -385,13 +391,15 @@ pub fn landgrebe_rotor(case: &RotorCase, rotor: &Rotor) -> LandgrebeRotor {
     let width = &rotor.sections().width;
     let span: f64 = width.iter().sum();
     let mean_chord = rotor.chord.iter().zip(width).map(|(c, w)| c * w).sum::<f64>() / span;
+    let gamma = split_circulation(rotor);
     LandgrebeRotor {
         radius: rotor.radius,
         blades: rotor.blades,
         solidity: rotor.blades as f64 * mean_chord / (PI * rotor.radius),
         twist_deg,
         tip_speed: rotor.omega * rotor.radius,
-        peak_section: peak_section(&split_circulation(rotor)),
+        peak_section: peak_section(&gamma),
+        peak_position: peak_position(&gamma),
     }
 }
 

@@ -309,6 +309,7 @@ pub(super) fn unit_trailed_kernel(
     ahead: &[DVec3],
     last: &[DVec3],
     age: f64,
+    other: Option<Laying<'_>>,
 ) -> Vec<f64> {
     let n = at.sections();
     let np = n * at.xi.len();
@@ -316,7 +317,11 @@ pub(super) fn unit_trailed_kernel(
     for (k, (&a, &b)) in ahead.iter().zip(last).enumerate() {
         nodes.push(a, b, 1.0, cores.trailed(k, age));
     }
-    let cols = sample_each(at, &nodes, false);
+    let moved = other.map(|o| o.moved(&mut nodes, n + 1, |k| (o.ahead[k], o.last[k]), |k| cores.trailed(k, age)));
+    let mut cols = sample_each(at, &nodes, false);
+    if let (Some(o), Some(moved)) = (other, moved) {
+        o.blend(&mut cols, &moved, np);
+    }
     let mut t = Vec::with_capacity(np * n);
     for m in 0..n {
         t.extend(cols[(m + 1) * np..(m + 2) * np].iter().zip(&cols[m * np..(m + 1) * np]).map(|(a, b)| a - b));
@@ -324,17 +329,79 @@ pub(super) fn unit_trailed_kernel(
     t
 }
 
+/// A wake row's second laying, for the kernels of a lattice laid twice
+/// ([`crate::wake::lattice::WakeLattice::share`]): the panel's rows on it (`ahead`,
+/// `last`; a shed line reads `last`) and the share of the strength carried there.
+#[derive(Clone, Copy)]
+pub(super) struct Laying<'a> {
+    pub ahead: &'a [DVec3],
+    pub last: &'a [DVec3],
+    pub share: f64,
+}
+
+impl Laying<'_> {
+    /// Appends to `segs` (the first `count` of them unit filaments, filament `i` laid here
+    /// at `ends(i)`, core `core(i)`) the filaments this laying puts elsewhere; returns
+    /// `(i, index appended)` for each.
+    fn moved(
+        &self,
+        segs: &mut Segments,
+        count: usize,
+        ends: impl Fn(usize) -> (DVec3, DVec3),
+        core: impl Fn(usize) -> f64,
+    ) -> Vec<(usize, usize)> {
+        let mut moved = Vec::new();
+        for i in 0..count {
+            let (a, b, _, _) = segs.get(i);
+            let (a2, b2) = ends(i);
+            if (a2, b2) != (a, b) {
+                moved.push((i, segs.len()));
+                segs.push(a2, b2, 1.0, core(i));
+            }
+        }
+        moved
+    }
+
+    /// Column `i` of `cols` (`np` values each) becomes `(1 − s)` of itself plus `s` of the
+    /// column of its filament on this laying, for each `(i, j)` of `moved`; the appended
+    /// columns are dropped.
+    fn blend(&self, cols: &mut Vec<f64>, moved: &[(usize, usize)], np: usize) {
+        let s = self.share;
+        for &(i, j) in moved {
+            for p in 0..np {
+                cols[i * np + p] = (1.0 - s) * cols[i * np + p] + s * cols[j * np + p];
+            }
+        }
+        if let Some(&(_, first)) = moved.first() {
+            cols.truncate(first * np);
+        }
+    }
+}
+
 /// `S[(j,k), m]`: the normal velocity of a unit shed filament `row_m → row_{m+1}`, `age`
 /// steps old (time step `dt`), less, where the sampling says so, its planar image at
 /// section `m`'s own probes (`m = j`): [`less_planar_shed`] of a unit line of that age,
 /// folded into the kernel, so that the kernel path subtracts the images of the built
-/// groups at no cost per step.
-pub(super) fn unit_shed_kernel(at: &LineProbes, cores: &Cores, row: &[DVec3], age: f64, dt: f64) -> Vec<f64> {
+/// groups at no cost per step. With `other`, the row laid twice: the line on both
+/// layings, shared ([`Laying`]; its `last` is the row).
+pub(super) fn unit_shed_kernel(
+    at: &LineProbes,
+    cores: &Cores,
+    row: &[DVec3],
+    age: f64,
+    dt: f64,
+    other: Option<Laying<'_>>,
+) -> Vec<f64> {
     let mut segs = Segments::with_capacity(row.len() - 1);
     for (j, w) in row.windows(2).enumerate() {
         segs.push(w[0], w[1], 1.0, cores.shed(j, age));
     }
+    let n = row.len() - 1;
+    let moved = other.map(|o| o.moved(&mut segs, n, |j| (o.last[j], o.last[j + 1]), |j| cores.shed(j, age)));
     let mut s = sample_each(at, &segs, true);
+    if let (Some(o), Some(moved)) = (other, moved) {
+        o.blend(&mut s, &moved, at.sections() * at.xi.len());
+    }
     if at.sampling.less_planar() {
         let (pose, nc) = (at.pose, at.xi.len());
         let np = at.sections() * nc;

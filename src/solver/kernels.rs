@@ -47,12 +47,12 @@
 //! `bo105-hover`'s relaxed run takes about 0.6 of the time it took.
 
 use super::influence::{
-    less_planar_shed, new_row_influence, sample_known, unit_shed_kernel, unit_trailed_kernel, with_near_panel,
+    less_planar_shed, new_row_influence, sample_known, unit_shed_kernel, unit_trailed_kernel, with_near_panel, Laying,
     LineProbes,
 };
 use super::Numerics;
 use crate::wake::biot_savart::Segments;
-use crate::wake::lattice::{group_size, trailed_strength, Cores, ShedLine, WakeLattice};
+use crate::wake::lattice::{group_size, push_shared, trailed_strength, Cores, ShedLine, WakeLattice};
 use crate::wake::model::RigidWake;
 use glam::DVec3;
 use std::collections::VecDeque;
@@ -130,24 +130,66 @@ fn add_product(kernel: &Kernel, g: &[f64], w: &mut [f64]) {
 /// panels from the trailing edge `te` or the row before it to its last row), added to
 /// `out` where not zero: a group the kernels do not hold yet.
 fn push_trailed(te: &[DVec3], wake: &WakeLattice, range: &Range<usize>, g: &[f64], cores: &Cores, out: &mut Segments) {
-    let ahead = if range.start == 0 { te } else { &wake.rows[range.start - 1].pos };
-    let last = &wake.rows[range.end - 1].pos;
+    let (ahead, ahead_alt) = match range.start {
+        0 => (te, None),
+        i => (&wake.rows[i - 1].pos[..], wake.rows[i - 1].alt.as_deref()),
+    };
+    let (last, last_alt) = (&wake.rows[range.end - 1].pos, wake.rows[range.end - 1].alt.as_deref());
     let age = 0.5 * (range.start + range.end) as f64;
     for (node, (&a, &b)) in ahead.iter().zip(last).enumerate() {
         let s = trailed_strength(g, node);
         if s != 0.0 {
-            out.push(a, b, s, cores.trailed(node, age));
+            let other = last_alt.map(|l| (ahead_alt.unwrap_or(ahead)[node], l[node]));
+            push_shared(out, (a, b), other, wake.share, s, cores.trailed(node, age));
         }
     }
 }
 
-/// Shed filaments of strengths `s` on `row` (lattice row `end − 1`, age `end` steps),
+/// Shed filaments of strengths `s` on lattice row `end − 1` of `wake` (age `end` steps),
 /// added to `out` where not zero.
-fn push_shed(row: &[DVec3], s: &[f64], cores: &Cores, end: usize, out: &mut Segments) {
+fn push_shed(wake: &WakeLattice, s: &[f64], cores: &Cores, end: usize, out: &mut Segments) {
+    let (row, alt) = (&wake.rows[end - 1].pos, wake.rows[end - 1].alt.as_deref());
     for (j, &sj) in s.iter().enumerate() {
         if sj != 0.0 {
-            out.push(row[j], row[j + 1], sj, cores.shed(j, end as f64));
+            let other = alt.map(|a| (a[j], a[j + 1]));
+            push_shared(out, (row[j], row[j + 1]), other, wake.share, sj, cores.shed(j, end as f64));
         }
+    }
+}
+
+/// A rigid wake's second laying ([`RigidWake::alternate`]) with its rows ahead and last,
+/// laid as the kernels lay the first one's.
+struct AltRows {
+    share: f64,
+    rigid: RigidWake,
+    ahead: Vec<DVec3>,
+    last: Vec<DVec3>,
+}
+
+impl AltRows {
+    /// `rigid`'s second laying, if it has one, its rows ahead laid at age `start` (the
+    /// trailing edge `te` at 0).
+    fn of(rigid: &RigidWake, te: &[DVec3], start: usize, dt: f64) -> Option<Self> {
+        let (share, rigid) = rigid.alternate()?;
+        let mut ahead = te.to_vec();
+        if start > 0 {
+            rigid.lay_row(te, start, start, dt, &mut ahead);
+        }
+        Some(AltRows { share, rigid, ahead, last: vec![DVec3::ZERO; te.len()] })
+    }
+
+    /// Lays the row of age `end` into `last`.
+    fn lay_last(&mut self, te: &[DVec3], end: usize, dt: f64) {
+        self.rigid.lay_row(te, end, end, dt, &mut self.last);
+    }
+
+    fn laying(&self) -> Laying<'_> {
+        Laying { ahead: &self.ahead, last: &self.last, share: self.share }
+    }
+
+    /// The row laid last becomes the one ahead.
+    fn advance(&mut self) {
+        std::mem::swap(&mut self.ahead, &mut self.last);
     }
 }
 
@@ -184,14 +226,20 @@ pub(super) fn steady_known(
     let keep = kernels.groups.is_empty() && kernels.pending.is_empty();
     let mut ahead = pose.te.clone();
     let mut last = vec![DVec3::ZERO; pose.te.len()];
+    let mut alt = AltRows::of(rigid, &pose.te, 0, dt);
     for range in crate::wake::lattice::groups(rows.min(num.max_rows), num.merging) {
         rigid.lay_row(&pose.te, range.end, range.end, dt, &mut last);
-        let t = unit_trailed_kernel(at, &num.cores, &ahead, &last, 0.5 * (range.start + range.end) as f64);
+        if let Some(a) = alt.as_mut() {
+            a.lay_last(&pose.te, range.end, dt);
+        }
+        let age = 0.5 * (range.start + range.end) as f64;
+        let t = unit_trailed_kernel(at, &num.cores, &ahead, &last, age, alt.as_ref().map(AltRows::laying));
         sum.iter_mut().zip(&t).for_each(|(s, t)| *s += t);
         if keep && range.len() == group_size(range.start, num.merging) {
             kernels.pending.push_back(t);
         }
         std::mem::swap(&mut ahead, &mut last);
+        alt.as_mut().map(AltRows::advance);
     }
     sum
 }
@@ -202,7 +250,7 @@ impl Kernels {
     pub(super) fn new(at: &LineProbes, cores: &Cores, rigid: &RigidWake, dt: f64) -> Self {
         let shed = if at.sampling.samples_shed() {
             let np = at.semichord.len() * at.xi.len();
-            vec![Kernel::new(unit_shed_kernel(at, cores, &at.pose.te, 0.0, dt), np)]
+            vec![Kernel::new(unit_shed_kernel(at, cores, &at.pose.te, 0.0, dt, None), np)]
         } else {
             vec![]
         };
@@ -233,6 +281,7 @@ impl Kernels {
             rigid.lay_row(&pose.te, start, start, dt, &mut ahead);
         }
         let mut last = vec![DVec3::ZERO; pose.te.len()];
+        let mut alt = AltRows::of(rigid, &pose.te, start, dt);
         loop {
             let start = self.groups.last().map_or(0, |g| g.end);
             let end = start + group_size(start, num.merging);
@@ -240,16 +289,20 @@ impl Kernels {
                 break;
             }
             rigid.lay_row(&pose.te, end, end, dt, &mut last);
+            if let Some(a) = alt.as_mut() {
+                a.lay_last(&pose.te, end, dt);
+            }
+            let laying = alt.as_ref().map(AltRows::laying);
             let t = match self.pending.pop_front() {
                 Some(t) => t,
-                None => unit_trailed_kernel(at, &num.cores, &ahead, &last, 0.5 * (start + end) as f64),
+                None => unit_trailed_kernel(at, &num.cores, &ahead, &last, 0.5 * (start + end) as f64, laying),
             };
             if start == 0 && at.sampling.implicit_near_wake {
                 self.near = Some(with_near_panel(&self.new_row, &t, np, n));
             }
             if at.sampling.samples_shed() {
                 // T_b lives on in C_b only.
-                let s_end = unit_shed_kernel(at, &num.cores, &last, end as f64, dt);
+                let s_end = unit_shed_kernel(at, &num.cores, &last, end as f64, dt, laying);
                 let s_start = &self.shed.last().expect("S_te is built first").values;
                 let with_t = !(start == 0 && at.sampling.implicit_near_wake);
                 let c = (0..t.len()).map(|i| if with_t { t[i] } else { 0.0 } + s_start[i] - s_end[i]).collect();
@@ -260,6 +313,7 @@ impl Kernels {
             }
             self.groups.push(start..end);
             std::mem::swap(&mut ahead, &mut last);
+            alt.as_mut().map(AltRows::advance);
         }
     }
 
@@ -371,12 +425,12 @@ impl Kernels {
                 add_product(&self.shed[b], g, w);
             } else {
                 let end = coarse[b - 1].0.end;
-                push_shed(&wake.rows[end - 1].pos, g, cores, end, shed);
+                push_shed(wake, g, cores, end, shed);
                 lines.push(ShedLine { row: Some(end - 1), age: end, strength: g.clone() });
             }
             if b < last || starting_vortex {
                 let minus: Vec<f64> = g.iter().map(|x| -x).collect();
-                push_shed(&wake.rows[range.end - 1].pos, &minus, cores, range.end, shed);
+                push_shed(wake, &minus, cores, range.end, shed);
                 lines.push(ShedLine { row: Some(range.end - 1), age: range.end, strength: minus });
             }
         }

@@ -94,8 +94,6 @@ pub(super) fn lay_developed_wake(
     for _ in 0..max_rows {
         wake.release(te, gamma, max_rows);
     }
-    for (i, row) in wake.rows.iter_mut().enumerate() {
-        rigid.lay_row(te, i, i + 1, dt, &mut row.pos);
-    }
+    rigid.lay_lattice(wake, te, dt, |i| rigid.turn(i, dt));
     wake.truncated = true;
 }

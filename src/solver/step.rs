@@ -8,7 +8,8 @@
 use super::circulation::{solve_circulation, Circulation, Iteration, StepSamples, StepSections};
 use super::field::SystemField;
 use super::influence::{
-    less_planar_shed, new_row_influence, probe_points, sample_known, unit_trailed_kernel, with_near_panel, LineProbes,
+    less_planar_shed, new_row_influence, probe_points, sample_known, unit_trailed_kernel, with_near_panel, Laying,
+    LineProbes,
 };
 use super::kernels::Kernels;
 use super::loads::{developed_layout, kernel_wake, lay_developed_wake, section_force, SectionFlow};
@@ -384,7 +385,9 @@ impl<S: LiftingSystem> Solver<S> {
             return a;
         }
         let n = self.system.sections().len();
-        let t = unit_trailed_kernel(at, &self.num.cores, &at.pose.te, &self.wake.rows[0].pos, 0.5);
+        let row = &self.wake.rows[0];
+        let other = row.alt.as_deref().map(|last| Laying { ahead: &at.pose.te, last, share: self.wake.share });
+        let t = unit_trailed_kernel(at, &self.num.cores, &at.pose.te, &row.pos, 0.5, other);
         with_near_panel(&a, &t, n * self.probes.len(), n)
     }
 

@@ -255,20 +255,37 @@ impl WakeKernels {
             }
         };
         let (n, np) = (frame.body.n, frame.body.colloc.len());
-        let mut ahead = match self.rows.len() {
-            0 => frame.body.shed_line(),
-            i => body_row(&wake.rows[i - 1].pos),
+        // A lattice laid twice (`WakeLattice::share`): a ring with a corner elsewhere on
+        // the second laying is `(1 − s)` of itself there plus `s` of itself here.
+        let alt_of = |i: usize| wake.rows[i].alt.as_deref().map(body_row);
+        let (mut ahead, mut ahead_alt) = match self.rows.len() {
+            0 => (frame.body.shed_line(), None),
+            i => (body_row(&wake.rows[i - 1].pos), alt_of(i - 1)),
         };
+        let mut other = vec![0.0; np];
         while self.rows.len() < wake.len() {
             let i = self.rows.len();
             let behind = body_row(&wake.rows[i].pos);
+            let behind_alt = alt_of(i);
             let mut col = vec![0.0; n * np];
             for s in 0..n {
                 let out = &mut col[s * np..(s + 1) * np];
                 frame.body.wake_ring_column(&ahead, &behind, s, i, frame.images, frame.core_model, frame.cores, out);
+                if let Some(b2) = &behind_alt {
+                    let a2 = ahead_alt.as_deref().unwrap_or(&ahead);
+                    let moved = [s, s + 1].iter().any(|&k| a2[k] != ahead[k] || b2[k] != behind[k]);
+                    if moved {
+                        let (images, cm, cores) = (frame.images, frame.core_model, frame.cores);
+                        frame.body.wake_ring_column(a2, b2, s, i, images, cm, cores, &mut other);
+                        for (o, t) in out.iter_mut().zip(&other) {
+                            *o = (1.0 - wake.share) * *o + wake.share * t;
+                        }
+                    }
+                }
             }
             self.rows.push(col);
             ahead = behind;
+            ahead_alt = behind_alt;
         }
     }
 

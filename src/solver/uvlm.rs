@@ -165,7 +165,7 @@ use super::loads::{developed_layout, kernel_wake, lay_developed_wake, section_fo
 use super::surface::{rotation_z, BodyFrame, Surface, WakeKernels};
 use super::{BladePose, Influence, LiftingSystem, Numerics, SolverError, StepLoads};
 use crate::wake::biot_savart::{self, Segments};
-use crate::wake::lattice::{Merging, WakeLattice};
+use crate::wake::lattice::{push_shared, Merging, WakeLattice};
 use crate::wake::model::{Release, WakeModel};
 use crate::wake::tree::TreeSettings;
 use glam::{DMat3, DVec3};
@@ -465,10 +465,16 @@ impl<S: LiftingSystem> Uvlm<S> {
         let age = self.wake.len() as f64;
         let cm = self.num.core_model;
         let rc = self.num.cores.shed(s, age);
+        let mut segs = Segments::default();
+        let other = last.alt.as_ref().map(|a| (a[s], a[s + 1]));
+        push_shared(&mut segs, (last.pos[s], last.pos[s + 1]), other, self.wake.share, 1.0, rc);
         for (p, wp) in w.iter_mut().enumerate() {
             let x = self.surface.colloc[p];
             let u = on_images(self.system.images(), x, Some(OWN_CORE), Some(cm), |y, core| {
-                biot_savart::segment_velocity(y, last.pos[s], last.pos[s + 1], 1.0, core, rc)
+                (0..segs.len()).fold(DVec3::ZERO, |u, i| {
+                    let (a, b, g, rc) = segs.get(i);
+                    u + biot_savart::segment_velocity(y, a, b, g, core, rc)
+                })
             });
             *wp += u.dot(self.surface.normal[p]);
         }
@@ -481,15 +487,25 @@ impl<S: LiftingSystem> Uvlm<S> {
         let age = self.wake.len() as f64;
         let cm = self.num.core_model;
         let images = self.system.images();
+        let mut segs = Segments::default();
+        for (s, &g) in last.gamma.iter().enumerate() {
+            let other = last.alt.as_ref().map(|a| (a[s], a[s + 1]));
+            push_shared(
+                &mut segs,
+                (last.pos[s], last.pos[s + 1]),
+                other,
+                self.wake.share,
+                g,
+                self.num.cores.shed(s, age),
+            );
+        }
         for (p, wp) in w.iter_mut().enumerate() {
             let x = self.surface.colloc[p];
             let u = on_images(images, x, Some(OWN_CORE), Some(cm), |y, core| {
-                let mut u = DVec3::ZERO;
-                for (s, &g) in last.gamma.iter().enumerate() {
-                    let rc = self.num.cores.shed(s, age);
-                    u += biot_savart::segment_velocity(y, last.pos[s], last.pos[s + 1], g, core, rc);
-                }
-                u
+                (0..segs.len()).fold(DVec3::ZERO, |u, i| {
+                    let (a, b, g, rc) = segs.get(i);
+                    u + biot_savart::segment_velocity(y, a, b, g, core, rc)
+                })
             });
             *wp += u.dot(self.surface.normal[p]);
         }

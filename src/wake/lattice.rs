@@ -123,6 +123,11 @@ pub struct WakeRow {
     pub rate: Option<Vec<DVec3>>,
     /// Ring strength `G` of the panel ahead of this row, per section (m²/s).
     pub gamma: Vec<f64>,
+    /// The row's nodes on a second laying that shares the lattice's strengths
+    /// ([`WakeLattice::share`]): `None` unless the wake is laid so. It differs from
+    /// [`Self::pos`] at a few nodes only (a semi-empirical wake's node at its split,
+    /// on the sheet here and on the tip vortex there).
+    pub alt: Option<Vec<DVec3>>,
 }
 
 /// The strength of the filament trailed from span node `k` (`0..=sections`) by rings of
@@ -183,6 +188,34 @@ pub struct WakeLattice {
     /// dropped, or the wake was laid as an already developed one): the oldest row's
     /// closing filament, the starting vortex, is then left out.
     pub truncated: bool,
+    /// The share of every filament's strength carried on the rows' second laying
+    /// ([`WakeRow::alt`]) where that laying puts the filament elsewhere: the lattice is
+    /// then the superposition `(1 − s)·(laid at pos) + s·(laid at alt)` of two lattices of
+    /// the same strengths, each of which keeps Helmholtz's laws, so a filament in the same
+    /// place in both is one filament of its whole strength ([`push_shared`]). 0 (and no
+    /// `alt`): one laying.
+    pub share: f64,
+}
+
+/// Appends the filament `a → b` of strength `g` (core `rc`) of a lattice laid twice
+/// ([`WakeLattice::share`]): where its second laying `other` puts it elsewhere, as two,
+/// `(1 − share) g` on `a → b` and `share g` on `other`; otherwise (or with no second
+/// laying) once, whole.
+pub fn push_shared(
+    out: &mut Segments,
+    (a, b): (DVec3, DVec3),
+    other: Option<(DVec3, DVec3)>,
+    share: f64,
+    g: f64,
+    rc: f64,
+) {
+    match other {
+        Some((a2, b2)) if (a2, b2) != (a, b) => {
+            out.push(a, b, (1.0 - share) * g, rc);
+            out.push(a2, b2, share * g, rc);
+        }
+        _ => out.push(a, b, g, rc),
+    }
 }
 
 impl WakeLattice {
@@ -199,7 +232,13 @@ impl WakeLattice {
     /// Releases the trailing-edge line `te` with ring strength `gamma`, and drops rows
     /// beyond `max_rows`.
     pub fn release(&mut self, te: &[DVec3], gamma: &[f64], max_rows: usize) {
-        self.rows.push_front(WakeRow { pos: te.to_vec(), vel_prev: None, rate: None, gamma: gamma.to_vec() });
+        self.rows.push_front(WakeRow {
+            pos: te.to_vec(),
+            vel_prev: None,
+            rate: None,
+            gamma: gamma.to_vec(),
+            alt: None,
+        });
         while self.rows.len() > max_rows {
             self.rows.pop_back();
             self.truncated = true;
@@ -235,21 +274,22 @@ impl WakeLattice {
     /// [`Self::trailed`] without the first `skip` groups (their filaments are left out,
     /// the later ones keep their places).
     pub fn trailed_from(&self, te: &[DVec3], cores: &Cores, merging: Merging, skip: usize, out: &mut Segments) {
-        let mut ahead: &[DVec3] = te;
+        let (mut ahead, mut ahead_alt): (&[DVec3], &[DVec3]) = (te, te);
         for (b, (group, gamma)) in self.coarse_rows(merging).into_iter().enumerate() {
             let row = &self.rows[group.end - 1];
-            if b < skip {
-                ahead = &row.pos;
-                continue;
-            }
-            let age = 0.5 * (group.start + group.end) as f64;
-            for (k, (&a, &b)) in ahead.iter().zip(&row.pos).enumerate() {
-                let g = trailed_strength(&gamma, k);
-                if g != 0.0 {
-                    out.push(a, b, g, cores.trailed(k, age));
+            let row_alt = row.alt.as_deref();
+            if b >= skip {
+                let age = 0.5 * (group.start + group.end) as f64;
+                for (k, (&a, &b)) in ahead.iter().zip(&row.pos).enumerate() {
+                    let g = trailed_strength(&gamma, k);
+                    if g != 0.0 {
+                        let other = row_alt.map(|r| (ahead_alt[k], r[k]));
+                        push_shared(out, (a, b), other, self.share, g, cores.trailed(k, age));
+                    }
                 }
             }
             ahead = &row.pos;
+            ahead_alt = row_alt.unwrap_or(&row.pos);
         }
     }
 
@@ -310,13 +350,14 @@ impl WakeLattice {
     /// strengths are left out.
     pub fn shed(&self, te: &[DVec3], cores: &Cores, merging: Merging, out: &mut Segments) {
         for line in self.shed_lines(merging) {
-            let pos = match line.row {
-                None => te,
-                Some(i) => &self.rows[i].pos,
+            let (pos, alt) = match line.row {
+                None => (te, None),
+                Some(i) => (&self.rows[i].pos[..], self.rows[i].alt.as_deref()),
             };
             for (j, &g) in line.strength.iter().enumerate() {
                 if g != 0.0 {
-                    out.push(pos[j], pos[j + 1], g, cores.shed(j, line.age as f64));
+                    let other = alt.map(|a| (a[j], a[j + 1]));
+                    push_shared(out, (pos[j], pos[j + 1]), other, self.share, g, cores.shed(j, line.age as f64));
                 }
             }
         }

@@ -152,6 +152,11 @@ impl LaidWake {
     pub const TIP_FROM: usize = 4;
 
     pub fn new(formulas: ullt::wake::model::SemiEmpirical, v_climb: f64) -> Self {
+        Self::split_at(formulas, v_climb, 3.0)
+    }
+
+    /// [`Self::new`] with the split at `peak_position` (sections; `LandgrebeRotor::peak_position`).
+    pub fn split_at(formulas: ullt::wake::model::SemiEmpirical, v_climb: f64, peak_position: f64) -> Self {
         use ullt::wake::model::{LandgrebeRotor, MomentumInflow, PrescribedWake, Release, WakeModel};
         let (radius, omega) = (2.0, 100.0);
         let dt = (5.0f64).to_radians() / omega;
@@ -164,6 +169,7 @@ impl LaidWake {
             twist_deg: Self::TWIST_DEG,
             tip_speed: omega * radius,
             peak_section: 3,
+            peak_position,
         };
         let freestream = -glam::DVec3::Z * v_climb;
         let mut wake = PrescribedWake::semi_empirical(freestream, glam::DVec3::Z, omega, momentum, rotor, formulas);

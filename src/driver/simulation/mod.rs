@@ -63,7 +63,7 @@ pub struct Simulation {
     solved_start_layings: Option<u32>,
     /// Rotor: the section whose circulation the wake's tip vortex carries
     /// (`setup::tip_vortex_split`), where the wake has one.
-    tip_vortex_split: Option<usize>,
+    tip_vortex_split: Option<(usize, f64)>,
     /// Rotor: the solved steady start's last secant slope (`SteadyStart::slope`), handed on
     /// to a continued run's first laying.
     solved_start_slope: Option<f64>,

@@ -56,8 +56,16 @@ pub(super) fn rotor(sim: &Simulation, sys: &Rotor) -> RotorModelResult {
         sim.excitation_per_rev.iter().map(|&f| harmonic(&azimuth[from..n], &h.force[from..n], f, whole)).collect();
     let (thrust_mean, torque_mean) = (mean(&h.force), mean(&h.torque));
     let shape_ct = sim.engine.shape_thrust_coefficients();
-    let tip_vortex = sim.tip_vortex_split.map(|j| {
-        Box::new(TipVortex { split_section: j as u32, split_r_m: sys.r[j], circulation_m2_s: sections.circulation[j] })
+    let tip_vortex = sim.tip_vortex_split.map(|(j, share)| {
+        // The next section's part, where the split lies between the two (the share is
+        // then under 1 and the next section exists: `setup::tip_vortex_split`).
+        let next = |v: &[f64]| if share > 0.0 { (1.0 - share) * v[j] + share * v[j + 1] } else { v[j] };
+        Box::new(TipVortex {
+            split_section: j as u32,
+            split_share: share,
+            split_r_m: next(&sys.r),
+            circulation_m2_s: next(&sections.circulation),
+        })
     });
     let relaxation = sim.engine.wake_relaxation_changes();
     RotorModelResult {

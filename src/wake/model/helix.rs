@@ -105,6 +105,37 @@ impl RigidWake {
         self.lay_row_turned(te, self.turn(turn_steps, dt), age_steps, dt, out);
     }
 
+    /// The wake's second laying and the share of the strengths it carries, where it is
+    /// laid twice ([`SemiEmpiricalShape::alternate`]; the lattice's
+    /// [`crate::wake::lattice::WakeLattice::share`]): the same wake on another shape.
+    pub fn alternate(&self) -> Option<(f64, RigidWake)> {
+        match &self.shape {
+            WakeShape::SemiEmpirical(l) => l
+                .alternate()
+                .map(|(share, l)| (share, RigidWake { shape: WakeShape::SemiEmpirical(l), ..self.clone() })),
+            _ => None,
+        }
+    }
+
+    /// Lays every row of `lattice` for the trailing edge `te`: row `i` turned back by
+    /// `turns(i)` ([`Self::turn`]) and `i + 1` steps old, on both layings where there are
+    /// two ([`Self::alternate`]: the rows' `alt` and the lattice's share set; cleared
+    /// where there is one).
+    pub fn lay_lattice(&self, lattice: &mut WakeLattice, te: &[DVec3], dt: f64, turns: impl Fn(usize) -> (f64, f64)) {
+        let alt = self.alternate();
+        lattice.share = alt.as_ref().map_or(0.0, |a| a.0);
+        for (i, row) in lattice.rows.iter_mut().enumerate() {
+            self.lay_row_turned(te, turns(i), i + 1, dt, &mut row.pos);
+            match &alt {
+                Some((_, other)) => {
+                    let out = row.alt.get_or_insert_with(|| vec![DVec3::ZERO; te.len()]);
+                    other.lay_row_turned(te, turns(i), i + 1, dt, out);
+                }
+                None => row.alt = None,
+            }
+        }
+    }
+
     /// `(sin, cos)` of the turn back by `turn_steps` steps.
     pub fn turn(&self, turn_steps: usize, dt: f64) -> (f64, f64) {
         let angle = -self.spin * (turn_steps as f64 * dt);
@@ -292,9 +323,7 @@ impl WakeModel for PrescribedWake {
         while self.turns.len() < lattice.rows.len() {
             self.turns.push(rigid.turn(self.turns.len(), release.dt));
         }
-        for (i, row) in lattice.rows.iter_mut().enumerate() {
-            rigid.lay_row_turned(release.te, self.turns[i], i + 1, release.dt, &mut row.pos);
-        }
+        rigid.lay_lattice(lattice, release.te, release.dt, |i| self.turns[i]);
     }
 
     /// At a revolution's end the wake is laid again: the helix at the momentum inflow of

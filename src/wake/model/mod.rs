@@ -57,8 +57,9 @@ pub use relaxed::{
     NODE_TOLERANCE, RELAXATION, ROOT_BANDS,
 };
 pub use semi_empirical::{
-    bracket, fixed_point_distance, fixed_point_residual, next_laid_ct, peak_section, roll_up, KocurekTangler,
-    LandgrebeRotor, SemiEmpirical, SemiEmpiricalShape, BRACKET_LAYINGS, ROLL_UP_AGE, SECANT_BASE, SECANT_SLOPE,
+    bracket, fixed_point_distance, fixed_point_residual, next_laid_ct, peak_position, peak_section, roll_up,
+    KocurekTangler, LandgrebeRotor, SemiEmpirical, SemiEmpiricalShape, BRACKET_LAYINGS, ROLL_UP_AGE, SECANT_BASE,
+    SECANT_SLOPE,
 };
 
 use super::lattice::{Merging, WakeLattice};

@@ -307,7 +307,7 @@ impl RelaxedWake {
         ct: f64,
     ) -> Vec<Vec<DVec3>> {
         let n = te.len();
-        let shape = SemiEmpirical::Landgrebe.shape(ct, &self.rotor, self.axis);
+        let shape = SemiEmpirical::Landgrebe.shape_at_peak_section(ct, &self.rotor, self.axis);
         let mut laid = vec![DVec3::ZERO; n];
         let lay = |a: usize, out: &mut [DVec3]| {
             let age = a as f64 * dt;
@@ -572,9 +572,7 @@ impl WakeModel for RelaxedWake {
         }
         let rigid = self.rigid().expect("a relaxed wake is rigid between relaxations");
         self.cache_turns(lattice.rows.len(), release.dt);
-        for (i, row) in lattice.rows.iter_mut().enumerate() {
-            rigid.lay_row_turned(release.te, self.turns[i], i + 1, release.dt, &mut row.pos);
-        }
+        rigid.lay_lattice(lattice, release.te, release.dt, |i| self.turns[i]);
     }
 
     fn after_step(&mut self, axial_force: f64) -> Result<(), String> {
@@ -604,7 +602,11 @@ impl WakeModel for RelaxedWake {
             Some(t) => (DVec3::ZERO, WakeShape::Table(t.clone())),
             None => (
                 self.freestream,
-                WakeShape::SemiEmpirical(SemiEmpirical::Landgrebe.shape(self.start_ct, &self.rotor, self.axis)),
+                WakeShape::SemiEmpirical(SemiEmpirical::Landgrebe.shape_at_peak_section(
+                    self.start_ct,
+                    &self.rotor,
+                    self.axis,
+                )),
             ),
         };
         Some(RigidWake { velocity, spin: self.spin, epoch: self.epoch, shape })

@@ -39,6 +39,12 @@ pub struct LandgrebeRotor {
     /// rises to the last section of an untwisted blade, which put the tip-signed trailed
     /// vorticity of the falling flank onto the sheet).
     pub peak_section: usize,
+    /// Where between the sections the same loading peaks ([`peak_position`]): the split
+    /// of a semi-empirical shape, which lays node `q + 1` (`q` the whole part) on the tip
+    /// vortex and on the sheet in proportion ([`SemiEmpiricalShape::share`]), so that the
+    /// laid wake, its tip vortex's strength with it, moves continuously with the loading.
+    /// The free wakes take [`Self::peak_section`].
+    pub peak_position: f64,
 }
 
 /// The index of the largest `|Γ|` (the first of equals; 0 when empty).
@@ -50,6 +56,25 @@ pub fn peak_section(gamma: &[f64]) -> usize {
         }
     }
     best
+}
+
+/// Where `|Γ|` peaks between the sections, in sections (`p + δ`, `p` = [`peak_section`]):
+/// the vertex of the parabola through the peak section and its two neighbours,
+/// `δ = ½ (g₋ − g₊)/(g₋ − 2g₀ + g₊)`, in `[−½, ½]` since `g₀` is the largest; `p` itself
+/// at the first or last section or where the three are equal. Continuous in `Γ` where the
+/// peak moves from one section to the next (at `g_p = g_{p+1}` both sides give `p + ½`),
+/// which [`peak_section`] is not.
+pub fn peak_position(gamma: &[f64]) -> f64 {
+    let p = peak_section(gamma);
+    if p == 0 || p + 1 >= gamma.len() {
+        return p as f64;
+    }
+    let (a, b, c) = (gamma[p - 1].abs(), gamma[p].abs(), gamma[p + 1].abs());
+    let curvature = a - 2.0 * b + c;
+    if curvature >= 0.0 {
+        return p as f64;
+    }
+    p as f64 + (0.5 * (a - c) / curvature).clamp(-0.5, 0.5)
 }
 
 /// The `C_T` to lay the next revolution's shape with, from the `C_T` of every laying so far
@@ -173,16 +198,31 @@ pub enum SemiEmpirical {
 impl SemiEmpirical {
     /// The shape these formulas lay at thrust coefficient `ct` for `rotor` about `axis`, the
     /// tip vortex from the section after the peak on.
+    ///
+    /// The split is [`LandgrebeRotor::peak_position`]: with `q` its whole part and `s` the
+    /// rest, node `q + 1` goes on the tip vortex and `s` of its filaments' strengths on the
+    /// sheet ([`SemiEmpiricalShape::share`]); at `s → 1` that is the shape split after
+    /// section `q + 1`.
     pub fn shape(self, ct: f64, rotor: &LandgrebeRotor, axis: DVec3) -> SemiEmpiricalShape {
-        let (r, tip_from) = (rotor, rotor.peak_section + 1);
-        match self {
+        let r = rotor;
+        let q = r.peak_position.floor().max(0.0);
+        let tip_from = q as usize + 1;
+        let shape = match self {
             SemiEmpirical::Landgrebe => {
                 SemiEmpiricalShape::landgrebe(ct, r.solidity, r.twist_deg, r.blades, r.radius, axis, tip_from)
             }
             SemiEmpirical::KocurekTangler => {
                 SemiEmpiricalShape::kocurek_tangler(ct, r.twist_deg, r.blades, r.radius, axis, tip_from)
             }
-        }
+        };
+        SemiEmpiricalShape { share: r.peak_position - q, ..shape }
+    }
+
+    /// [`Self::shape`] split after [`LandgrebeRotor::peak_section`], laid once (the split
+    /// the free wakes' bands take, [`super::bands`]).
+    pub fn shape_at_peak_section(self, ct: f64, rotor: &LandgrebeRotor, axis: DVec3) -> SemiEmpiricalShape {
+        let whole = LandgrebeRotor { peak_position: rotor.peak_section as f64, ..*rotor };
+        self.shape(ct, &whole, axis)
     }
 
     /// Whether the formulas lay a descending wake at the thrust coefficient `ct` the
@@ -225,9 +265,12 @@ impl SemiEmpirical {
     /// blade's tip vortex at the last laying. On `tests/hover_wake_grid.rs`'s 5-bladed
     /// rotor of aspect ratio 5 at 12° the rotor's `C_T` fell from 0.0140 to 0.0082 across
     /// laid `C_T` from 0.0091 to 0.0119 (the tip vortex 0.06 chords under the next blade),
-    /// and the layings wandered between them for the 30 revolutions; before the residual
-    /// joined the stop ([`fixed_point_residual`]) that run ended "converged" on a laying
-    /// half the rotor's `C_T`.
+    /// and the layings wandered between them for the 30 revolutions (with the split held at
+    /// a whole section; shared between two, [`SemiEmpiricalShape::share`], its march now
+    /// converges on its fixed point, and `tests/semi_empirical_fixed_point.rs` takes a
+    /// 3-bladed rotor whose march still wanders); before the residual joined the stop
+    /// ([`fixed_point_residual`]) that run ended "converged" on a laying half the rotor's
+    /// `C_T`.
     pub fn no_fixed_point(self, laid: &[f64], returned: &[f64], rotor: &LandgrebeRotor) -> String {
         let n = returned.len().min(laid.len());
         let from = n.saturating_sub(LAST_LAYINGS);
@@ -344,6 +387,20 @@ pub struct SemiEmpiricalShape {
     /// rolls up into the tip vortex (Landgrebe's tip vortex carries the peak bound
     /// circulation); the nodes inboard of it form the sheet.
     pub tip_from: usize,
+    /// The share `s` of node [`Self::tip_from`]'s filaments laid on the sheet, the rest on
+    /// the tip vortex: the wake is then the superposition `(1 − s)` of this shape plus `s`
+    /// of the shape split one node further out ([`Self::alternate`]; the lattice carries
+    /// both layings, [`crate::wake::lattice::WakeLattice::share`]), so that the tip vortex
+    /// carries `(1 − s) Γ_q + s Γ_{q+1}` (`q = tip_from − 1`), the split section's
+    /// circulation moving continuously with a fractional split
+    /// ([`LandgrebeRotor::peak_position`]). Every other node lies where it lies on both.
+    /// 0: one laying, the whole node on the tip vortex.
+    ///
+    /// Why not one node between the two paths: that was tried (a node laid between the tip
+    /// vortex and the sheet by the fraction): continuous, but the in-between filament passed
+    /// close to the next blade, and the lifting lines parted from the lifting surface on
+    /// Caradonna & Tung's rotor at 5° (−9.4%; README, *Hover wakes on public rotor tests*).
+    pub share: f64,
 }
 
 impl SemiEmpiricalShape {
@@ -396,7 +453,16 @@ impl SemiEmpiricalShape {
             kappa1: -2.2 * root,
             kappa2: -2.7 * root,
             tip_from,
+            share: 0.0,
         }
+    }
+
+    /// The second laying of a shape laid twice ([`Self::share`]): the same shape split one
+    /// node further out, and the share of the strengths it carries; `None` for a shape
+    /// laid once (no share, or no node left outboard of the next split).
+    pub fn alternate(&self) -> Option<(f64, SemiEmpiricalShape)> {
+        (self.share > 0.0)
+            .then(|| (self.share, SemiEmpiricalShape { tip_from: self.tip_from + 1, share: 0.0, ..*self }))
     }
 
     /// `r/r₀` at wake age `psi` (rad): `A + (1 − A) e^{−Λ ψ_w}`.
