@@ -14,6 +14,12 @@
 //  * Caradonna & Tung (NASA TM-81232, 1981): 2 blades, R = 1.143 m, c = 0.1905 m,
 //    untwisted NACA 0012, 1250 rpm; C_T at 5, 8, 12° (no power measured); root cutout
 //    not in the report, 0.167 R taken (a modeller's choice, said so).
+//  * Castles & Gray (NACA TN-2474, 1951, Table I's hover rows; tests/data/hover/
+//    castles_gray_1951_naca_tn2474_hover_rows.csv, its header the source and caveats):
+//    3 blades, R = 0.9144 m, c = 0.048 m, untwisted NACA 0015, root cutout 0.169 R (the
+//    true contour's start), 1200 and 1600 rpm; each run flown at a nominal C_T (0.002,
+//    0.004, 0.005) with the collective at 0.75 R that held it; no power compared. The
+//    NACA 0015 drag table as Knight & Hefner's (its 0.75 R Re is 2.8e5 and 3.8e5).
 // Airfoils: the sections' own thin-airfoil lift (2π per rad, symmetric) with the profile
 // drag of a computed polar looked up by c_l, as bo105-hover takes its drag table: NACA 0015
 // by XFOIL 6.99 at Re 2e5 (the 0.75 R Reynolds number), Ncrit 9 (tests/data/polars/);
@@ -226,6 +232,18 @@ function rotors() {
     const drag0012 = dragTable("NACA 0012_T1_Re1.000_M0.00_N6.0.txt");
     const c = rotorCase({ name: "caradonna-tung", blades: 2, radius: 1.143, chord: 0.1905, cutout: 0.167, rpm: 1250, drag: drag0012 });
     out.push({ title: "Caradonna & Tung, 1250 rpm (C_T only: no power measured)", c, rows, power: false });
+    // Castles & Gray: the hover rows of Table I, flown at a nominal C_T each, the
+    // collective that held it measured (the file's header: ΔC_Q's definition is not
+    // verified, so no power is compared).
+    const cg = csv("castles_gray_1951_naca_tn2474_hover_rows.csv");
+    for (const rpm of [1200, 1600]) {
+      const rows = cg
+        .filter((r) => Number(r.rpm) === rpm)
+        .map((r) => ({ coll: Number(r.theta_075R_deg), ct: Number(r.CT_nominal) }))
+        .sort((a, b) => a.coll - b.coll);
+      const c = rotorCase({ name: `castles-gray-${rpm}`, blades: 3, radius: 0.9144, chord: 0.048, cutout: 0.169, rpm, drag: drag0015 });
+      out.push({ title: `Castles & Gray, 3 blades, ${rpm} rpm (σ = 0.0501; nominal C_T, no power compared)`, c, rows, power: false });
+    }
   }
   // bo105-hover: the seed's case, against its measured 3254 N (README). (Zero-thrust
   // points are left out everywhere: no error in % there.)
