@@ -106,3 +106,52 @@ fn the_wake_laid_twice_is_continuous_where_the_split_moves_a_node() {
         }
     }
 }
+
+/// The rotor's thrust on Landgrebe's shape is continuous in the collective where the split
+/// moves from one section to the next (the case-level form of the continuity above):
+/// shrunk `bo105-hover` (12 sections, 10° steps, 8 wake revolutions, LL, solved start),
+/// the collective at which the split's section changes found by bisection to 1e-6°, and
+/// the thrust just either side of it against the thrust's slope there. Expectation: a
+/// continuous thrust steps by the slope times the gap (2e-6°); tolerance 1e-3 of the
+/// slope over 0.2° (the laid shape's iteration stops at its tolerance, 1e-6 of the
+/// inflow). Measured: the split moves from section 3 to 4 at 3.118657°, the thrust steps
+/// by 6e-4 N against a slope of 620 N/°; with the split held at a whole section (the
+/// share set to 0) it steps by −34.5 N (−1.7%) there and the test fails (on the full-size
+/// rotor −4% between 7.0° and 7.25°).
+#[test]
+fn the_thrust_is_continuous_in_the_collective_where_the_split_moves() {
+    use ullt::case::{Model, PrescribedShape};
+    let run = |collective: f64| {
+        let mut c = rotor_preset("bo105-hover");
+        c.solver.sections = 12;
+        c.solver.azimuth_step_deg = Some(10.0);
+        c.solver.wake_revolutions = Some(8.0);
+        c.solver.models = vec![Model::Ll];
+        c.solver.prescribed_wake = Some(PrescribedShape::new("landgrebe"));
+        c.operation.collective_deg = Some(collective);
+        let r = run_rotor(&c, Model::Ll);
+        assert!(r.convergence.converged, "{collective}°: not converged");
+        let split = r.tip_vortex.as_deref().expect("Landgrebe's shape splits").split_section;
+        (split, r.mean_last_rev.thrust_n)
+    };
+    // The first collective step (of 0.5°, from 3°) across which the split's section changes.
+    let (mut lo, mut hi) = (3.0, 3.5);
+    while run(lo).0 == run(hi).0 {
+        (lo, hi) = (hi, hi + 0.5);
+        assert!(hi <= 12.0, "the split does not move between 3° and 12°");
+    }
+    while hi - lo > 1e-6 {
+        let mid = 0.5 * (lo + hi);
+        if run(mid).0 == run(lo).0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let ((s0, t0), (s1, t1)) = (run(lo), run(hi));
+    let slope = (run(hi + 0.1).1 - run(lo - 0.1).1) / 0.2;
+    let step = t1 - t0;
+    println!("split {s0} → {s1} at {hi:.6}°: thrust {t0:.4} → {t1:.4} N (step {step:.2e} N), slope {slope:.1} N/°");
+    assert_ne!(s0, s1);
+    assert!(step.abs() < 1e-3 * slope.abs() * 0.2, "a step of {step} N where the slope is {slope} N/°");
+}
