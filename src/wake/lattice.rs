@@ -125,8 +125,8 @@ pub struct WakeRow {
     pub gamma: Vec<f64>,
     /// The row's nodes on a second laying that shares the lattice's strengths
     /// ([`WakeLattice::share`]): `None` unless the wake is laid so. It differs from
-    /// [`Self::pos`] at a few nodes only (a semi-empirical wake's node at its split,
-    /// on the sheet here and on the tip vortex there).
+    /// [`Self::pos`] at a few nodes only (a semi-empirical wake's node at its split: on
+    /// the tip vortex in [`Self::pos`], on the inboard sheet here).
     pub alt: Option<Vec<DVec3>>,
 }
 
