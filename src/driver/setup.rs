@@ -366,16 +366,22 @@ pub fn free_wake_method(case: &RotorCase) -> FreeWakeMethod {
 /// rolled-up time-marched free wake at [`LandgrebeRotor::peak_section`], share 0; `None`
 /// for the helix and the full lattice.
 pub fn tip_vortex_split(case: &RotorCase, rotor: &Rotor) -> Option<(usize, f64)> {
-    let l = landgrebe_rotor(case, rotor);
-    match case.solver.wake {
+    let splits = match case.solver.wake {
         WakeKind::Prescribed => {
             let name = case.solver.prescribed_wake.as_ref().map_or(DEFAULT_ROTOR_WAKE_SHAPE, |s| s.name());
-            let q = l.peak_position.floor();
-            rotor_wake_shape(name).is_some_and(|s| s.tip_split).then_some((q as usize, l.peak_position - q))
+            rotor_wake_shape(name).is_some_and(|s| s.tip_split)
         }
-        WakeKind::Free => (free_wake_method(case) == FreeWakeMethod::Relaxation || free_wake_roll_up(case))
-            .then_some((l.peak_section, 0.0)),
-    }
+        WakeKind::Free => free_wake_method(case) == FreeWakeMethod::Relaxation || free_wake_roll_up(case),
+    };
+    // Only where the wake splits: the split comes from a BEMT run (`landgrebe_rotor`).
+    let l = splits.then(|| landgrebe_rotor(case, rotor))?;
+    Some(match case.solver.wake {
+        WakeKind::Prescribed => {
+            let q = l.peak_position.floor();
+            (q as usize, l.peak_position - q)
+        }
+        WakeKind::Free => (l.peak_section, 0.0),
+    })
 }
 
 /// What a semi-empirical wake (Landgrebe's, Kocurek & Tangler's) needs of a rotor:

@@ -52,7 +52,7 @@ use super::influence::{
 };
 use super::Numerics;
 use crate::wake::biot_savart::Segments;
-use crate::wake::lattice::{group_size, push_shared, trailed_strength, Cores, ShedLine, WakeLattice};
+use crate::wake::lattice::{group_size, Cores, ShedLine, WakeLattice};
 use crate::wake::model::RigidWake;
 use glam::DVec3;
 use std::collections::VecDeque;
@@ -122,37 +122,6 @@ fn add_product(kernel: &Kernel, g: &[f64], w: &mut [f64]) {
     for ((column, support), &gm) in columns.zip(g) {
         for (wp, k) in w[support.clone()].iter_mut().zip(&column[support.clone()]) {
             *wp += k * gm;
-        }
-    }
-}
-
-/// The trailed filaments of the row group `range` of `wake` (ring strengths `g`; its
-/// panels from the trailing edge `te` or the row before it to its last row), added to
-/// `out` where not zero: a group the kernels do not hold yet.
-fn push_trailed(te: &[DVec3], wake: &WakeLattice, range: &Range<usize>, g: &[f64], cores: &Cores, out: &mut Segments) {
-    let (ahead, ahead_alt) = match range.start {
-        0 => (te, None),
-        i => (&wake.rows[i - 1].pos[..], wake.rows[i - 1].alt.as_deref()),
-    };
-    let (last, last_alt) = (&wake.rows[range.end - 1].pos, wake.rows[range.end - 1].alt.as_deref());
-    let age = 0.5 * (range.start + range.end) as f64;
-    for (node, (&a, &b)) in ahead.iter().zip(last).enumerate() {
-        let s = trailed_strength(g, node);
-        if s != 0.0 {
-            let other = last_alt.map(|l| (ahead_alt.unwrap_or(ahead)[node], l[node]));
-            push_shared(out, (a, b), other, wake.share, s, cores.trailed(node, age));
-        }
-    }
-}
-
-/// Shed filaments of strengths `s` on lattice row `end − 1` of `wake` (age `end` steps),
-/// added to `out` where not zero.
-fn push_shed(wake: &WakeLattice, s: &[f64], cores: &Cores, end: usize, out: &mut Segments) {
-    let (row, alt) = (&wake.rows[end - 1].pos, wake.rows[end - 1].alt.as_deref());
-    for (j, &sj) in s.iter().enumerate() {
-        if sj != 0.0 {
-            let other = alt.map(|a| (a[j], a[j + 1]));
-            push_shared(out, (row[j], row[j + 1]), other, wake.share, sj, cores.shed(j, end as f64));
         }
     }
 }
@@ -378,7 +347,7 @@ impl Kernels {
             if self.groups.get(b) == Some(range) {
                 add_product(&self.trailed[b], g, w);
             } else {
-                push_trailed(&at.pose.te, wake, range, g, cores, direct);
+                wake.push_trailed_group(&at.pose.te, range, g, cores, direct);
             }
         }
     }
@@ -417,7 +386,7 @@ impl Kernels {
                 continue;
             }
             if b >= skip {
-                push_trailed(&at.pose.te, wake, range, g, cores, trailed);
+                wake.push_trailed_group(&at.pose.te, range, g, cores, trailed);
             }
             // +G_b on the line before the group: its kernel is built when that line is
             // the trailing edge or the last row of a built group.
@@ -425,12 +394,12 @@ impl Kernels {
                 add_product(&self.shed[b], g, w);
             } else {
                 let end = coarse[b - 1].0.end;
-                push_shed(wake, g, cores, end, shed);
+                wake.push_shed_line(&at.pose.te, Some(end - 1), g, end as f64, cores, shed);
                 lines.push(ShedLine { row: Some(end - 1), age: end, strength: g.clone() });
             }
             if b < last || starting_vortex {
                 let minus: Vec<f64> = g.iter().map(|x| -x).collect();
-                push_shed(wake, &minus, cores, range.end, shed);
+                wake.push_shed_line(&at.pose.te, Some(range.end - 1), &minus, range.end as f64, cores, shed);
                 lines.push(ShedLine { row: Some(range.end - 1), age: range.end, strength: minus });
             }
         }

@@ -275,8 +275,16 @@ impl WakeKernels {
                     let a2 = ahead_alt.as_deref().unwrap_or(&ahead);
                     let moved = [s, s + 1].iter().any(|&k| a2[k] != ahead[k] || b2[k] != behind[k]);
                     if moved {
-                        let (images, cm, cores) = (frame.images, frame.core_model, frame.cores);
-                        frame.body.wake_ring_column(a2, b2, s, i, images, cm, cores, &mut other);
+                        frame.body.wake_ring_column(
+                            a2,
+                            b2,
+                            s,
+                            i,
+                            frame.images,
+                            frame.core_model,
+                            frame.cores,
+                            &mut other,
+                        );
                         for (o, t) in out.iter_mut().zip(&other) {
                             *o = (1.0 - wake.share) * *o + wake.share * t;
                         }

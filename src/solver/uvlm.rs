@@ -165,7 +165,7 @@ use super::loads::{developed_layout, kernel_wake, lay_developed_wake, section_fo
 use super::surface::{rotation_z, BodyFrame, Surface, WakeKernels};
 use super::{BladePose, Influence, LiftingSystem, Numerics, SolverError, StepLoads};
 use crate::wake::biot_savart::{self, Segments};
-use crate::wake::lattice::{push_shared, Merging, WakeLattice};
+use crate::wake::lattice::{Merging, WakeLattice};
 use crate::wake::model::{Release, WakeModel};
 use crate::wake::tree::TreeSettings;
 use glam::{DMat3, DVec3};
@@ -461,51 +461,29 @@ impl<S: LiftingSystem> Uvlm<S> {
     /// [`Self::remove_closing_filament`] of a last row of unit strength on section `s`
     /// alone (the others 0), added to `w`.
     fn remove_closing_filament_of(&self, s: usize, w: &mut [f64]) {
-        let last = self.wake.rows.back().expect("not empty");
-        let age = self.wake.len() as f64;
-        let cm = self.num.core_model;
-        let rc = self.num.cores.shed(s, age);
-        let mut segs = Segments::default();
-        let other = last.alt.as_ref().map(|a| (a[s], a[s + 1]));
-        push_shared(&mut segs, (last.pos[s], last.pos[s + 1]), other, self.wake.share, 1.0, rc);
-        for (p, wp) in w.iter_mut().enumerate() {
-            let x = self.surface.colloc[p];
-            let u = on_images(self.system.images(), x, Some(OWN_CORE), Some(cm), |y, core| {
-                (0..segs.len()).fold(DVec3::ZERO, |u, i| {
-                    let (a, b, g, rc) = segs.get(i);
-                    u + biot_savart::segment_velocity(y, a, b, g, core, rc)
-                })
-            });
-            *wp += u.dot(self.surface.normal[p]);
-        }
+        let mut unit = vec![0.0; self.wake.rows.back().expect("not empty").gamma.len()];
+        unit[s] = 1.0;
+        self.add_closing_line(&unit, w);
     }
 
     /// Adds to `w` the oldest ring's closing filament taken out (−G along `j → j+1`): a wake
     /// that has dropped rows lacks it in the lattice, while its ring kernel holds it.
     fn remove_closing_filament(&self, w: &mut [f64]) {
         let last = self.wake.rows.back().expect("not empty");
-        let age = self.wake.len() as f64;
-        let cm = self.num.core_model;
-        let images = self.system.images();
+        self.add_closing_line(&last.gamma, w);
+    }
+
+    /// Adds to `w` the normal velocity at the collocation points of shed filaments of
+    /// strengths `strength` along the oldest row (on both layings where the lattice has
+    /// two), on every blade.
+    fn add_closing_line(&self, strength: &[f64], w: &mut [f64]) {
+        let (rows, cm) = (self.wake.len(), self.num.core_model);
         let mut segs = Segments::default();
-        for (s, &g) in last.gamma.iter().enumerate() {
-            let other = last.alt.as_ref().map(|a| (a[s], a[s + 1]));
-            push_shared(
-                &mut segs,
-                (last.pos[s], last.pos[s + 1]),
-                other,
-                self.wake.share,
-                g,
-                self.num.cores.shed(s, age),
-            );
-        }
+        self.wake.push_shed_line(&[], Some(rows - 1), strength, rows as f64, &self.num.cores, &mut segs);
         for (p, wp) in w.iter_mut().enumerate() {
             let x = self.surface.colloc[p];
-            let u = on_images(images, x, Some(OWN_CORE), Some(cm), |y, core| {
-                (0..segs.len()).fold(DVec3::ZERO, |u, i| {
-                    let (a, b, g, rc) = segs.get(i);
-                    u + biot_savart::segment_velocity(y, a, b, g, core, rc)
-                })
+            let u = on_images(self.system.images(), x, Some(OWN_CORE), Some(cm), |y, core| {
+                biot_savart::induced_velocity(y, &segs, core)
             });
             *wp += u.dot(self.surface.normal[p]);
         }

@@ -274,22 +274,35 @@ impl WakeLattice {
     /// [`Self::trailed`] without the first `skip` groups (their filaments are left out,
     /// the later ones keep their places).
     pub fn trailed_from(&self, te: &[DVec3], cores: &Cores, merging: Merging, skip: usize, out: &mut Segments) {
-        let (mut ahead, mut ahead_alt): (&[DVec3], &[DVec3]) = (te, te);
-        for (b, (group, gamma)) in self.coarse_rows(merging).into_iter().enumerate() {
-            let row = &self.rows[group.end - 1];
-            let row_alt = row.alt.as_deref();
-            if b >= skip {
-                let age = 0.5 * (group.start + group.end) as f64;
-                for (k, (&a, &b)) in ahead.iter().zip(&row.pos).enumerate() {
-                    let g = trailed_strength(&gamma, k);
-                    if g != 0.0 {
-                        let other = row_alt.map(|r| (ahead_alt[k], r[k]));
-                        push_shared(out, (a, b), other, self.share, g, cores.trailed(k, age));
-                    }
-                }
+        for (group, gamma) in self.coarse_rows(merging).into_iter().skip(skip) {
+            self.push_trailed_group(te, &group, &gamma, cores, out);
+        }
+    }
+
+    /// Appends the trailed filaments of the row group `group` (lattice rows; its panels
+    /// from the trailing edge `te` or the row before the group to its last row) at ring
+    /// strengths `gamma`, where not zero, each on both layings where the lattice has two
+    /// ([`push_shared`]).
+    pub fn push_trailed_group(
+        &self,
+        te: &[DVec3],
+        group: &Range<usize>,
+        gamma: &[f64],
+        cores: &Cores,
+        out: &mut Segments,
+    ) {
+        let (ahead, ahead_alt) = match group.start {
+            0 => (te, None),
+            i => (&self.rows[i - 1].pos[..], self.rows[i - 1].alt.as_deref()),
+        };
+        let row = &self.rows[group.end - 1];
+        let age = 0.5 * (group.start + group.end) as f64;
+        for (k, (&a, &b)) in ahead.iter().zip(&row.pos).enumerate() {
+            let g = trailed_strength(gamma, k);
+            if g != 0.0 {
+                let other = row.alt.as_deref().map(|r| (ahead_alt.unwrap_or(ahead)[k], r[k]));
+                push_shared(out, (a, b), other, self.share, g, cores.trailed(k, age));
             }
-            ahead = &row.pos;
-            ahead_alt = row_alt.unwrap_or(&row.pos);
         }
     }
 
@@ -350,15 +363,30 @@ impl WakeLattice {
     /// strengths are left out.
     pub fn shed(&self, te: &[DVec3], cores: &Cores, merging: Merging, out: &mut Segments) {
         for line in self.shed_lines(merging) {
-            let (pos, alt) = match line.row {
-                None => (te, None),
-                Some(i) => (&self.rows[i].pos[..], self.rows[i].alt.as_deref()),
-            };
-            for (j, &g) in line.strength.iter().enumerate() {
-                if g != 0.0 {
-                    let other = alt.map(|a| (a[j], a[j + 1]));
-                    push_shared(out, (pos[j], pos[j + 1]), other, self.share, g, cores.shed(j, line.age as f64));
-                }
+            self.push_shed_line(te, line.row, &line.strength, line.age as f64, cores, out);
+        }
+    }
+
+    /// Appends shed filaments of strengths `strength` (one per section) along lattice row
+    /// `row` (`None`: the trailing edge `te`), `age` steps old, where not zero, each on both
+    /// layings where the lattice has two ([`push_shared`]).
+    pub fn push_shed_line(
+        &self,
+        te: &[DVec3],
+        row: Option<usize>,
+        strength: &[f64],
+        age: f64,
+        cores: &Cores,
+        out: &mut Segments,
+    ) {
+        let (pos, alt) = match row {
+            None => (te, None),
+            Some(i) => (&self.rows[i].pos[..], self.rows[i].alt.as_deref()),
+        };
+        for (j, &g) in strength.iter().enumerate() {
+            if g != 0.0 {
+                let other = alt.map(|a| (a[j], a[j + 1]));
+                push_shared(out, (pos[j], pos[j + 1]), other, self.share, g, cores.shed(j, age));
             }
         }
     }
