@@ -181,3 +181,36 @@ fn kernel_samples_equal_direct_sums_with_one_blade_class_of_shed_filaments() {
         }
     }
 }
+
+#[test]
+fn a_periodic_wakes_blended_kernels_equal_the_blended_direct_sums() {
+    // `bo105-pitch-2p` shrunk on the periodic relaxed wake: 36 steps a revolution, a
+    // period of 18, three phases 6 steps apart. The blade sees the phases' fields blended
+    // with the step's weights (`WakeModel::rigid_phases`): the kernels blend each phase's
+    // kernel sums, the direct path each phase's wake summed alone; equal to rounding
+    // (1e-10, as above), at a phase's own instant and between two. (Whole runs are not
+    // compared: this shrunk periodic relaxation does not settle, and the two paths'
+    // rounding grows to 8e-4 of the thrust within its four revolutions.)
+    let case = small_relaxed("bo105-pitch-2p");
+    for model in [Model::Usll, Model::Ll] {
+        let mut sim = Simulation::new(&case, model).unwrap();
+        let (mut at_phases, mut between) = (0.0f64, 0.0f64);
+        for stop in [0, 35, 77, 80, 83, 86, 89, 92] {
+            sim.advance(stop - sim.steps_done()).unwrap();
+            let k = sim.known_wake_influence(Influence::Kernels);
+            let d = sim.known_wake_influence(Influence::Direct);
+            if d.iter().all(|x| *x == 0.0) {
+                continue;
+            }
+            let gap = relative_gap(&k, &d);
+            // The solver poses the blade next at step `stop + 1`.
+            if (stop + 1) % 6 == 0 {
+                at_phases = at_phases.max(gap);
+            } else {
+                between = between.max(gap);
+            }
+        }
+        println!("{model:?}: kernels vs direct at the phases {at_phases:.2e}, between {between:.2e}");
+        assert!(at_phases < 1e-10 && between < 1e-10, "{model:?}: {at_phases:e}, {between:e}");
+    }
+}

@@ -25,8 +25,8 @@ use ullt::driver::Simulation;
 use ullt::wake::biot_savart::{induced_velocity, CoreModel, Segments};
 use ullt::wake::lattice::{groups, trailed_strength, Merging};
 use ullt::wake::model::{
-    bands, near_wake_rows, FreeLayout, RigidWake, SemiEmpiricalShape, WakeShape, WakeTable, FINE_MARGIN_DEG,
-    FREE_AGE_STEP_DEG, INNER_ITERATIONS,
+    bands, motion_period, near_wake_rows, phase_count, phase_weights, FreeLayout, RigidWake, SemiEmpiricalShape,
+    WakeShape, WakeTable, FINE_MARGIN_DEG, FREE_AGE_STEP_DEG, INNER_ITERATIONS, NODE_TOLERANCE, PHASES,
 };
 
 #[test]
@@ -216,15 +216,143 @@ fn a_shrunk_relaxed_hover_wake_stays_finite_and_near_the_helix() {
 }
 
 #[test]
-fn the_relaxation_takes_a_steady_rotor_only() {
+fn the_relaxation_takes_a_rotor_whose_motion_repeats_within_a_revolution() {
     let mut c = rotor_preset("bo105-pitch-2p");
     c.solver.wake = WakeKind::Free;
     c.solver.free_wake_method = Some(FreeWakeMethod::Relaxation);
-    let e = ullt::case::validate::validate(&Case::Rotor(c.clone())).expect_err("harmonics refused");
+    c.solver.models = vec![Model::Usll, Model::Ll];
+    assert!(ullt::case::validate::validate(&Case::Rotor(c.clone())).is_ok(), "2/rev pitch: periodic");
+    let mut uvlm = c.clone();
+    uvlm.solver.models.push(Model::Uvlm);
+    let e = ullt::case::validate::validate(&Case::Rotor(uvlm)).expect_err("the surface on a periodic wake");
+    assert!(format!("{e:?}").contains("solver.models[2]"), "{e:?}");
+    c.motion.pitch[0].per_rev = 1.5;
+    let e = ullt::case::validate::validate(&Case::Rotor(c.clone())).expect_err("1.5/rev refused");
     assert!(format!("{e:?}").contains("solver.free_wake_method"), "{e:?}");
     c.motion.pitch.clear();
     c.motion.flap.clear();
     assert!(ullt::case::validate::validate(&Case::Rotor(c.clone())).is_ok());
     c.solver.wake = WakeKind::Prescribed;
     assert!(ullt::case::validate::validate(&Case::Rotor(c)).is_err(), "a free-wake setting on a prescribed wake");
+}
+
+#[test]
+fn the_phase_weights_blend_a_first_harmonic_and_its_second_cosine_exactly() {
+    // A value at the four phases of a 24-step period, a + b cos θ + c sin θ + d cos 2θ,
+    // blended at every step of the period: exact to rounding (1e-14), the weights summing
+    // to 1, one-hot at the phases' own instants; and 1 phase is the steady wake's weight 1.
+    let (period, phases) = (24, phase_count(24));
+    assert_eq!(phases, PHASES);
+    let f = |t: f64| {
+        let th = std::f64::consts::TAU * t / period as f64;
+        0.3 + 1.7 * th.cos() - 0.9 * th.sin() + 0.4 * (2.0 * th).cos()
+    };
+    let samples: Vec<f64> = (0..phases).map(|m| f((m * period / phases) as f64)).collect();
+    for t in 0..period {
+        let w = phase_weights(t, period, phases);
+        assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-14, "t {t}: {w:?}");
+        let blend: f64 = w.iter().zip(&samples).map(|(w, s)| w * s).sum();
+        assert!((blend - f(t as f64)).abs() < 1e-14, "t {t}: {blend} against {}", f(t as f64));
+        if t % (period / phases) == 0 {
+            assert_eq!(w.iter().filter(|&&x| x == 1.0).count(), 1, "t {t}: {w:?}");
+            assert_eq!(w.iter().filter(|&&x| x == 0.0).count(), phases - 1, "t {t}: {w:?}");
+        }
+    }
+    assert_eq!(phase_weights(0, 1, phase_count(1)), vec![1.0]);
+    // Three phases (a period of 18 steps): the mean and first harmonic exact.
+    let w = phase_weights(5, 18, phase_count(18));
+    let g = |t: f64| 0.3 + 1.7 * (std::f64::consts::TAU * t / 18.0).cos();
+    let blend: f64 = w.iter().enumerate().map(|(m, w)| w * g((m * 6) as f64)).sum();
+    assert!((blend - g(5.0)).abs() < 1e-14);
+}
+
+#[test]
+fn the_motions_period_is_the_least_whole_steps_in_which_every_harmonic_repeats() {
+    assert_eq!(motion_period(&[], 144), Some(1));
+    assert_eq!(motion_period(&[2.0], 144), Some(72));
+    assert_eq!(motion_period(&[4.0], 144), Some(36));
+    assert_eq!(motion_period(&[2.0, 1.0], 144), Some(144));
+    assert_eq!(motion_period(&[2.0, 3.0], 72), Some(72));
+    assert_eq!(motion_period(&[1.5], 144), None, "1.5/rev repeats every two revolutions");
+    assert_eq!(motion_period(&[5.0], 72), Some(72), "5/rev: a revolution is its least period in whole steps");
+}
+
+/// `bo105-pitch-2p` shrunk in azimuth and wake (5° steps: a period of 36 steps, four
+/// phases; 8 revolutions of wake, 3 free) on the relaxed wake, its pitch `amplitude_deg`.
+/// (Shrunk in sections too, to 8–15, the periodic relaxation converged at some sizes and
+/// cycled at others, as the steady one does at 8 sections and 7.5°; at the presets'
+/// resolution both converge: README, *The periodic relaxed wake*.)
+fn small_periodic(amplitude_deg: f64) -> Case {
+    let mut c = rotor_preset("bo105-pitch-2p");
+    c.motion.pitch[0].amplitude_deg = amplitude_deg;
+    c.solver.models = vec![Model::Usll];
+    c.solver.azimuth_step_deg = Some(5.0);
+    c.solver.revolutions = Some(30.0);
+    c.solver.wake_revolutions = Some(8.0);
+    c.solver.wake = WakeKind::Free;
+    c.solver.free_wake_method = Some(FreeWakeMethod::Relaxation);
+    c.solver.free_wake_revolutions = Some(3.0);
+    Case::Rotor(c)
+}
+
+fn rotor_result(sim: &Simulation) -> ullt::case::result::RotorModelResult {
+    match sim.result() {
+        ullt::case::result::ModelResult::Rotor(r) => r,
+        _ => unreachable!(),
+    }
+}
+
+/// The largest gap (R) between two tip vortices' `[age, r/R, z/R]` rows over the first
+/// two revolutions of wake age.
+fn tip_gap(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
+    a.iter()
+        .zip(b)
+        .take_while(|(p, _)| p[0] <= 4.0 * std::f64::consts::PI)
+        .fold(0.0f64, |m, (p, q)| m.max((p[1] - q[1]).abs()).max((p[2] - q[2]).abs()))
+}
+
+#[test]
+fn the_periodic_relaxed_wake_converges_moves_with_the_pitch_and_is_the_steady_one_without_it() {
+    // At 1e-9 deg of pitch the periodic wake (four phases) is the steady one: its mean
+    // thrust within the runs' convergence tolerance (0.1%) of the steady relaxation's
+    // (no harmonics, one table). At 1 deg it converges too, its tip vortex is periodic
+    // (one period on, the same within 1e-4 R: the node tolerance), and it moves with the
+    // phase: half a period on it lies elsewhere by more than ten times that.
+    let Case::Rotor(mut steady) = small_periodic(0.0) else { unreachable!() };
+    steady.motion.pitch.clear();
+    let mut s = Simulation::new(&Case::Rotor(steady), Model::Usll).unwrap();
+    s.run().unwrap();
+    let s = rotor_result(&s);
+    assert!(s.convergence.converged, "the steady relaxation converges");
+    let mut still = Simulation::new(&small_periodic(1e-9), Model::Usll).unwrap();
+    still.run().unwrap();
+    let still = rotor_result(&still);
+    assert!(still.convergence.converged);
+    let (t0, t1) = (s.mean_last_rev.thrust_n, still.mean_last_rev.thrust_n);
+    assert!((t1 / t0 - 1.0).abs() < 1e-3, "periodic at no pitch {t1:.2} N against steady {t0:.2} N");
+
+    let case = small_periodic(1.0);
+    let mut sim = Simulation::new(&case, Model::Usll).unwrap();
+    sim.run().unwrap();
+    let r = rotor_result(&sim);
+    let conv = &r.convergence;
+    assert!(conv.converged, "{conv:?}");
+    let changes = r.wake_relaxation_rms_r.as_deref().unwrap();
+    assert!(changes.last().is_some_and(|c| *c < NODE_TOLERANCE), "{:?}", &changes[changes.len() - 8..]);
+    // The same run again past its end, to look at the wake a half and a whole period on.
+    let (period, steps_per_rev) = (36, 72);
+    let Case::Rotor(mut on) = case else { unreachable!() };
+    on.solver.convergence_tolerance = None;
+    on.solver.revolutions = Some(conv.revolutions_run + 1.0);
+    let mut sim = Simulation::new(&Case::Rotor(on), Model::Usll).unwrap();
+    sim.advance(conv.revolutions_run as usize * steps_per_rev).unwrap();
+    let a = sim.tip_vortex().unwrap();
+    sim.advance(period / 2).unwrap();
+    let half = sim.tip_vortex().unwrap();
+    sim.advance(period / 2).unwrap();
+    let whole = sim.tip_vortex().unwrap();
+    let (moved, repeated) = (tip_gap(&a, &half), tip_gap(&a, &whole));
+    println!("tip vortex over two revolutions: half a period on {moved:.2e} R, a period on {repeated:.2e} R");
+    assert!(repeated < NODE_TOLERANCE, "periodic: a period on {repeated:e} R");
+    assert!(moved > 10.0 * NODE_TOLERANCE, "moves with the phase: half a period on {moved:e} R");
 }

@@ -141,9 +141,11 @@ impl WakeKind {
 #[serde(rename_all = "kebab-case")]
 pub enum FreeWakeMethod {
     /// The wake's geometry in the blade's frame relaxed to its fixed point, with a rolled-up
-    /// far wake (`wake::model::RelaxedWake`): a rotor in steady hover or axial flight (no
-    /// pitch or flap harmonics). Opt-in: it converges on `bo105-hover` in 10 revolutions
-    /// (README, *The relaxed free wake*), not yet on every rotor.
+    /// far wake (`wake::model::RelaxedWake`): a rotor in hover or axial flight, steady or
+    /// under pitch and flap harmonics at whole multiples of the rotor speed (the periodic
+    /// wake, kept at four phases of the motion's period). Opt-in: it converges on
+    /// `bo105-hover` in 11 revolutions and on `bo105-pitch-2p` in 9 (README, *The relaxed
+    /// free wake*), not yet on every rotor.
     Relaxation,
     /// Every node marched in time with the local flow from rest (`wake::model::FreeWake`):
     /// the default; transients, harmonic motions and wings.
@@ -154,7 +156,7 @@ impl FreeWakeMethod {
     /// Every method, with its label, in the order the page offers them.
     pub const CHOICES: [(FreeWakeMethod, &'static str); 2] = [
         (FreeWakeMethod::TimeMarching, "time-marching (from rest)"),
-        (FreeWakeMethod::Relaxation, "relaxation (steady hover or axial flight)"),
+        (FreeWakeMethod::Relaxation, "relaxation (hover or axial flight, steady or periodic)"),
     ];
 }
 
@@ -412,6 +414,15 @@ pub struct Motion {
     pub flap: Vec<FlapHarmonic>,
 }
 
+impl Motion {
+    /// The frequencies (/rev) of the pitch and flap harmonics that move the blade (a
+    /// non-zero amplitude), pitch first.
+    pub fn moving_per_rev(&self) -> Vec<f64> {
+        let pitch = self.pitch.iter().filter(|h| h.amplitude_deg != 0.0).map(|h| h.per_rev);
+        pitch.chain(self.flap.iter().filter(|h| h.tip_amplitude_m != 0.0).map(|h| h.per_rev)).collect()
+    }
+}
+
 /// Numerical settings (rotor and wing).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -459,8 +470,8 @@ pub struct SolverSettings {
     /// [`DEFAULT_FREE_WAKE_REVOLUTIONS`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub free_wake_revolutions: Option<f64>,
-    /// Free wake, rotor: `"time-marching"` (the default) or `"relaxation"` (steady hover and
-    /// axial flight only; experimental). See [`FreeWakeMethod`].
+    /// Free wake, rotor: `"time-marching"` (the default) or `"relaxation"` (hover and axial
+    /// flight, steady or under whole-per-rev harmonics; experimental). See [`FreeWakeMethod`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub free_wake_method: Option<FreeWakeMethod>,
     /// Free wake, rotor, time marching: roll each row up beyond the near wake (20°) into a

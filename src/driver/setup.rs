@@ -19,8 +19,8 @@ use crate::solver::{Influence, LiftingSystem, Numerics, SectionModel};
 use crate::wake::biot_savart::CoreModel;
 use crate::wake::lattice::{Cores, Merging, CORE_GROWTH_ALPHA};
 use crate::wake::model::{
-    peak_position, peak_section, rotor_wake_shape, FreeWake, LandgrebeRotor, MomentumInflow, PrescribedWake,
-    RelaxedWake, RollUp, RotorWakeInputs, WakeModel, DEFAULT_ROTOR_WAKE_SHAPE, ROOT_BANDS,
+    motion_period, peak_position, peak_section, rotor_wake_shape, FreeWake, LandgrebeRotor, MomentumInflow,
+    PrescribedWake, RelaxedWake, RollUp, RotorWakeInputs, WakeModel, DEFAULT_ROTOR_WAKE_SHAPE, ROOT_BANDS,
 };
 use crate::wake::tree::TreeSettings;
 use crate::wing::{Planform, Wing, WingInput};
@@ -319,14 +319,18 @@ pub fn rotor_wake_at(case: &RotorCase, rotor: &Rotor, steps_per_rev: usize, infl
             let free_revs = case.solver.free_wake_revolutions.unwrap_or(DEFAULT_FREE_WAKE_REVOLUTIONS);
             let free_rows = (free_revs * steps_per_rev as f64).round() as usize;
             match free_wake_method(case) {
-                FreeWakeMethod::Relaxation => Box::new(RelaxedWake::new(
-                    rotor.freestream(),
-                    rotor.axis(),
-                    rotor.omega,
-                    momentum,
-                    landgrebe_rotor(case, rotor),
-                    free_rows,
-                )),
+                FreeWakeMethod::Relaxation => Box::new(
+                    RelaxedWake::new(
+                        rotor.freestream(),
+                        rotor.axis(),
+                        rotor.omega,
+                        momentum,
+                        landgrebe_rotor(case, rotor),
+                        free_rows,
+                    )
+                    // Validation refuses a motion that does not repeat within a revolution.
+                    .with_period(motion_period(&case.motion.moving_per_rev(), steps_per_rev).unwrap_or(steps_per_rev)),
+                ),
                 FreeWakeMethod::TimeMarching => {
                     let update = free_wake_update_steps(&case.solver, Some(steps_per_rev));
                     let roll_up = free_wake_roll_up(case).then(|| RollUp {

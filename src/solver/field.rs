@@ -8,8 +8,9 @@
 //! ([`super::LiftingSystem::images`], the identity first), so only blade 0's filaments are
 //! stored and a velocity at `x` is `Σ_b R_b u_0(R_bᵀ x)` ([`on_images`]).
 
+use super::{BladePose, BladeRing};
 use crate::wake::biot_savart::{self, CoreModel, Segments};
-use crate::wake::lattice::{Cores, Merging, WakeLattice};
+use crate::wake::lattice::{trailed_strength, Cores, Merging, WakeLattice};
 use crate::wake::model::InducedField;
 use crate::wake::tree::{SegmentTree, TreeSettings};
 use glam::{DMat3, DVec3};
@@ -44,6 +45,29 @@ pub(super) fn on_images(
     u
 }
 
+/// Blade 0's own filaments in `pose` with bound circulation `gamma`: bound vortices, the
+/// ring's chordwise filaments and trailing edge.
+pub(super) fn blade_segments(pose: &BladePose, gamma: &[f64], cores: &Cores) -> Segments {
+    let n = gamma.len();
+    let mut s = Segments::with_capacity(4 * n);
+    for (j, &g) in gamma.iter().enumerate() {
+        let (a, b) = BladeRing::bound(pose, j);
+        s.push(a, b, g, cores.section[j]);
+    }
+    for k in 0..=n {
+        let g = trailed_strength(gamma, k);
+        if g != 0.0 {
+            let (a, b) = BladeRing::chordwise(pose, k);
+            s.push(a, b, g, cores.node[k]);
+        }
+    }
+    for (j, &g) in gamma.iter().enumerate() {
+        let (a, b) = BladeRing::trailing_edge(pose, j);
+        s.push(a, b, g, cores.section[j]);
+    }
+    s
+}
+
 /// The tree of blade 0's filaments `segs` on every image (leaves of `leaf_size`).
 pub(crate) fn system_tree(images: &[DMat3], segs: &Segments, leaf_size: usize) -> SegmentTree {
     let mut all = Segments::with_capacity(segs.len() * images.len());
@@ -63,6 +87,9 @@ pub(crate) fn system_tree(images: &[DMat3], segs: &Segments, leaf_size: usize) -
 pub(super) struct SystemField<'a> {
     /// Blade 0's filaments other than the wake, with their strengths.
     pub blade: Segments,
+    /// A lifting line's pose, whose [`blade_segments`] `blade` is: the field can then carry
+    /// another bound circulation ([`InducedField::with_bound`]); `None` for a surface.
+    pub line: Option<&'a BladePose>,
     /// Where the wake's newest row attaches.
     pub origin: &'a [DVec3],
     /// The blades' rotations (the identity first).
@@ -108,6 +135,19 @@ impl InducedField for SystemField<'_> {
     /// blade), so a far cluster holds all blades' wake below it; without, the direct sums.
     fn velocities(&self, wake: &WakeLattice, points: &[DVec3]) -> Vec<DVec3> {
         self.velocities_merged(wake, points, Merging::NONE)
+    }
+
+    fn with_bound(&self, gamma: &[f64]) -> Option<Box<dyn InducedField + '_>> {
+        let pose = self.line?;
+        Some(Box::new(SystemField {
+            blade: blade_segments(pose, gamma, self.cores),
+            line: self.line,
+            origin: self.origin,
+            images: self.images,
+            core_model: self.core_model,
+            cores: self.cores,
+            tree: self.tree,
+        }))
     }
 
     fn velocities_merged(&self, wake: &WakeLattice, points: &[DVec3], merging: Merging) -> Vec<DVec3> {

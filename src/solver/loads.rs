@@ -72,6 +72,21 @@ pub(super) fn kernel_wake(influence: Influence, wake_model: &dyn WakeModel, spin
     (spin == Some(rigid.spin)).then_some(rigid)
 }
 
+/// The rigid wakes the kernel path blends for the next step ([`WakeModel::rigid_phases`]),
+/// where `influence` asks for kernels and every one turns with the system (`spin`); `None`
+/// otherwise (the direct sums).
+pub(super) fn kernel_phases(
+    influence: Influence,
+    wake_model: &dyn WakeModel,
+    spin: Option<f64>,
+) -> Option<Vec<(f64, RigidWake)>> {
+    if influence != Influence::Kernels {
+        return None;
+    }
+    let phases = wake_model.rigid_phases()?;
+    (!phases.is_empty() && phases.iter().all(|(_, r)| spin == Some(r.spin))).then_some(phases)
+}
+
 /// Where a start on a developed wake lays its rows: the wake model's start layout
 /// ([`WakeModel::initial_layout`]), for a solver that has not stepped (`steps_done` 0) and
 /// keeps a bounded wake (`max_rows`); `None`: no developed start.

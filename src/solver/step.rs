@@ -6,20 +6,20 @@
 //! (`field.rs`); what the model samples of the wake is its [`WakeSampling`], fixed here.
 
 use super::circulation::{solve_circulation, Circulation, Iteration, StepSamples, StepSections};
-use super::field::SystemField;
+use super::field::{blade_segments, SystemField};
 use super::influence::{
     less_planar_shed, new_row_influence, probe_points, sample_known, unit_trailed_kernel, with_near_panel, Laying,
     LineProbes,
 };
 use super::kernels::Kernels;
-use super::loads::{developed_layout, kernel_wake, lay_developed_wake, section_force, SectionFlow};
+use super::loads::{developed_layout, kernel_phases, lay_developed_wake, section_force, SectionFlow};
 use super::near_vortex::SurfaceFilter;
 use super::sampling::WakeSampling;
-use super::{BladePose, BladeRing, Influence, LiftingSystem, Numerics, SectionModel, SolverError, StepLoads};
+use super::{BladePose, Influence, LiftingSystem, Numerics, SectionModel, SolverError, StepLoads};
 use crate::section::chord::ChordProbes;
 use crate::section::time_domain::{SectionFits, SectionState};
 use crate::wake::biot_savart::Segments;
-use crate::wake::lattice::{trailed_strength, Cores, Merging, ShedLine, WakeLattice};
+use crate::wake::lattice::{Cores, Merging, ShedLine, WakeLattice};
 use crate::wake::model::{Release, WakeModel};
 use crate::wake::tree::TreeSettings;
 use glam::{DMat3, DVec3};
@@ -48,8 +48,10 @@ pub struct Solver<S: LiftingSystem> {
     /// The wake of blade 0.
     pub wake: WakeLattice,
     wake_model: Box<dyn WakeModel>,
-    /// Influence kernels of the rigid wake, when the kernel path is on.
-    kernels: Option<Kernels>,
+    /// Influence kernels of the rigid wake, when the kernel path is on: one per phase of a
+    /// wake blended from rigid ones ([`WakeModel::rigid_phases`]), with the weights of the
+    /// next step.
+    kernels: Vec<(f64, Kernels)>,
     step: usize,
     /// True unless the run started from a developed wake ([`Self::start_steady`]): its 2D
     /// planar wake then has a starting vortex `step` steps old.
@@ -103,7 +105,7 @@ impl<S: LiftingSystem> Solver<S> {
             alpha_e: vec![0.0; n],
             wake: WakeLattice::default(),
             wake_model,
-            kernels: None,
+            kernels: Vec::new(),
             step: 0,
             started_at_rest: true,
             pose,
@@ -206,12 +208,7 @@ impl<S: LiftingSystem> Solver<S> {
         let saved = self.num.influence;
         self.num.influence = influence;
         let w = match self.refresh_kernels(&posed) {
-            true => self.kernels.as_ref().expect("refreshed").influence(
-                &self.probes_at(&posed),
-                &self.num,
-                &self.wake,
-                self.since_rest(),
-            ),
+            true => self.kernel_influence(&self.probes_at(&posed)),
             false => self.old_wake_influence(&self.probes_at(&posed)),
         };
         self.num.influence = saved;
@@ -220,19 +217,43 @@ impl<S: LiftingSystem> Solver<S> {
 
     /// Brings the kernels up to the wake as it is now, (re)building them for the blade
     /// `posed` when the wake's epoch changed; false when the kernel path does not apply.
+    ///
+    /// A blended wake keeps one set of kernels per phase, each (re)built when its epoch
+    /// changed, with the weights of the next step.
     fn refresh_kernels(&mut self, posed: &Posed) -> bool {
-        let Some(rigid) = kernel_wake(self.num.influence, self.wake_model.as_ref(), self.system.rigid_spin()) else {
+        let Some(phases) = kernel_phases(self.num.influence, self.wake_model.as_ref(), self.system.rigid_spin()) else {
+            self.kernels.clear();
             return false;
         };
-        let held = self.kernels.take();
+        let mut held = std::mem::take(&mut self.kernels);
         let at = self.probes_at(posed);
-        let mut k = match held {
-            Some(k) if k.epoch == rigid.epoch => k,
-            _ => Kernels::new(&at, &self.num.cores, &rigid, self.num.dt),
-        };
-        k.extend(&at, &self.num, &rigid, self.wake.len());
-        self.kernels = Some(k);
+        let mut kernels = Vec::with_capacity(phases.len());
+        for (weight, rigid) in &phases {
+            let mut k = match held.iter().position(|(_, k)| k.epoch == rigid.epoch) {
+                Some(i) => held.swap_remove(i).1,
+                None => Kernels::new(&at, &self.num.cores, rigid, self.num.dt),
+            };
+            k.extend(&at, &self.num, rigid, self.wake.len());
+            kernels.push((*weight, k));
+        }
+        self.kernels = kernels;
         true
+    }
+
+    /// The known wake's samples from the kernels: one set's, or the blend of every phase's
+    /// with the step's weights (a phase of weight 0 adds nothing and is skipped).
+    fn kernel_influence(&self, at: &LineProbes) -> Vec<f64> {
+        let since = self.since_rest();
+        if let [(_, k)] = self.kernels.as_slice() {
+            return k.influence(at, &self.num, &self.wake, since);
+        }
+        let mut w = vec![0.0; at.pts.len()];
+        for (weight, k) in self.kernels.iter().filter(|(weight, _)| *weight != 0.0) {
+            for (wp, v) in w.iter_mut().zip(k.influence(at, &self.num, &self.wake, since)) {
+                *wp += weight * v;
+            }
+        }
+        w
     }
 
     /// Advances one time step (phases 1–6 of the module docs). On error the solver stays
@@ -245,12 +266,13 @@ impl<S: LiftingSystem> Solver<S> {
         //      wake is rigid in the blade frame, by direct sums otherwise.
         let direct_a;
         let (w_old, a): (Vec<f64>, &[f64]) = if self.refresh_kernels(&posed) {
-            let k = self.kernels.as_ref().expect("refreshed");
+            // The new row's influence depends on the pose alone: every phase's is the same.
+            let k = &self.kernels[0].1;
             let a = match (&k.near, self.near_panel_implicit()) {
                 (Some(near), true) => near,
                 _ => &k.new_row,
             };
-            (k.influence(&self.probes_at(&posed), &self.num, &self.wake, self.since_rest()), a)
+            (self.kernel_influence(&self.probes_at(&posed)), a)
         } else {
             let at = self.probes_at(&posed);
             direct_a = self.new_row_influence_with_near(&at);
@@ -340,15 +362,37 @@ impl<S: LiftingSystem> Solver<S> {
     /// [`sample_known`]): the trailed filaments (less an implicit near panel's) and, where
     /// the model samples them, the shed ones (the own less their planar images,
     /// [`less_planar_shed`]).
+    ///
+    /// A wake blended from rigid ones ([`WakeModel::rigid_phases`]: the periodic relaxed
+    /// wake) is summed as the kernels take it: each phase's wake laid alone (the lattice's
+    /// circulation on that phase's geometry) and the sums blended with the step's weights.
     fn old_wake_influence(&self, at: &LineProbes) -> Vec<f64> {
+        let phases = match self.wake_model.rigid_phases() {
+            Some(phases) if phases.len() > 1 => phases,
+            _ => return self.wake_influence_of(&self.wake, at),
+        };
+        let mut w = vec![0.0; at.pts.len()];
+        for (weight, rigid) in phases.iter().filter(|(weight, _)| *weight != 0.0) {
+            let mut wake = self.wake.clone();
+            rigid.lay_lattice(&mut wake, &self.pose.te, self.num.dt, |i| rigid.turn(i, self.num.dt));
+            for (wp, v) in w.iter_mut().zip(self.wake_influence_of(&wake, at)) {
+                *wp += weight * v;
+            }
+        }
+        w
+    }
+
+    /// [`Self::old_wake_influence`] of the lattice `wake` (the planar shed lines the
+    /// solver's own).
+    fn wake_influence_of(&self, wake: &WakeLattice, at: &LineProbes) -> Vec<f64> {
         let n = self.system.sections().len();
         let cores = &self.num.cores;
-        let mut trailed = Segments::with_capacity(self.wake.segment_count() + n);
+        let mut trailed = Segments::with_capacity(wake.segment_count() + n);
         let skip = usize::from(self.sampling.implicit_near_wake);
-        self.wake.trailed_from(&at.pose.te, cores, self.num.merging, skip, &mut trailed);
-        let mut shed = Segments::with_capacity(self.wake.segment_count() + n);
+        wake.trailed_from(&at.pose.te, cores, self.num.merging, skip, &mut trailed);
+        let mut shed = Segments::with_capacity(wake.segment_count() + n);
         if self.sampling.samples_shed() {
-            self.wake.shed(&at.pose.te, cores, self.num.merging, &mut shed);
+            wake.shed(&at.pose.te, cores, self.num.merging, &mut shed);
         }
         let mut w = vec![0.0; n * self.probes.len()];
         sample_known(at, &trailed, &shed, &mut w);
@@ -460,6 +504,7 @@ impl<S: LiftingSystem> Solver<S> {
     ) -> SystemField<'a> {
         SystemField {
             blade: blade_segments(pose, gamma, &num.cores),
+            line: Some(pose),
             origin: &pose.te,
             images: system.images(),
             core_model: num.core_model,
@@ -496,29 +541,6 @@ impl<S: LiftingSystem> Solver<S> {
     pub fn merged_segments(&self) -> Segments {
         segments_of(&self.pose, &self.gamma, &self.wake, &self.num.cores, self.num.merging)
     }
-}
-
-/// Blade 0's own filaments in `pose` with bound circulation `gamma`: bound vortices, the
-/// ring's chordwise filaments and trailing edge.
-fn blade_segments(pose: &BladePose, gamma: &[f64], cores: &Cores) -> Segments {
-    let n = gamma.len();
-    let mut s = Segments::with_capacity(4 * n);
-    for (j, &g) in gamma.iter().enumerate() {
-        let (a, b) = BladeRing::bound(pose, j);
-        s.push(a, b, g, cores.section[j]);
-    }
-    for k in 0..=n {
-        let g = trailed_strength(gamma, k);
-        if g != 0.0 {
-            let (a, b) = BladeRing::chordwise(pose, k);
-            s.push(a, b, g, cores.node[k]);
-        }
-    }
-    for (j, &g) in gamma.iter().enumerate() {
-        let (a, b) = BladeRing::trailing_edge(pose, j);
-        s.push(a, b, g, cores.section[j]);
-    }
-    s
 }
 
 /// Every filament of blade 0 in `pose` with bound circulation `gamma` and wake `wake`:

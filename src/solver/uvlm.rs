@@ -620,6 +620,7 @@ impl<S: LiftingSystem> Uvlm<S> {
         surface.segments(rings, &num.cores, &mut blade);
         SystemField {
             blade,
+            line: None,
             origin: shed,
             images: system.images(),
             core_model: num.core_model,

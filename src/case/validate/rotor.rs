@@ -13,6 +13,7 @@ use crate::case::schema::{
     WakeKind,
 };
 use crate::section::mean_line::MeanLine;
+use crate::wake::model::motion_period;
 
 impl Checker {
     pub(super) fn rotor_case(&mut self, case: &RotorCase) {
@@ -30,8 +31,11 @@ impl Checker {
         self.rotor_work(&case.solver);
     }
 
-    /// `solver.free_wake_method`: a free-wake setting; the relaxation solves a steady wake,
-    /// so it takes no pitch or flap harmonics.
+    /// `solver.free_wake_method`: a free-wake setting; the relaxation solves a steady or a
+    /// periodic wake, so its pitch and flap harmonics must repeat within a revolution in
+    /// whole steps ([`motion_period`]), and the lifting surface takes only the steady one
+    /// (its kernels hold a wake rigid in the blade's frame, which a periodic one is not:
+    /// with the direct sums over its wake every step it would run for hours).
     fn free_wake_method(&mut self, case: &RotorCase) {
         let Some(method) = case.solver.free_wake_method else {
             return;
@@ -40,15 +44,34 @@ impl Checker {
             FreeWakeMethod::Relaxation => "\"relaxation\"",
             FreeWakeMethod::TimeMarching => "\"time-marching\"",
         };
+        let moving = case.motion.moving_per_rev();
         if case.solver.wake != WakeKind::Free {
             self.err("solver.free_wake_method", name, "a free-wake setting: leave it out, or set solver.wake \"free\"");
-        } else if method == FreeWakeMethod::Relaxation && !(case.motion.pitch.is_empty() && case.motion.flap.is_empty())
-        {
-            self.err(
-                "solver.free_wake_method",
-                name,
-                "relaxes a steady wake (hover, axial flight): with pitch or flap harmonics use \"time-marching\"",
-            );
+        } else if method == FreeWakeMethod::Relaxation && !moving.is_empty() {
+            let Some(step) = case.solver.azimuth_step_deg.filter(|x| AZIMUTH_STEP_DEG.contains(*x)) else {
+                return;
+            };
+            // As `driver::setup::rotor_stepping` counts them.
+            let steps_per_rev = (360.0 / step).round().max(1.0) as usize;
+            if motion_period(&moving, steps_per_rev).is_none() {
+                self.err(
+                    "solver.free_wake_method",
+                    name,
+                    format!(
+                        "relaxes a wake that repeats within a revolution: every pitch and flap harmonic's per_rev \
+                         must be a whole number whose period is whole azimuth steps ({steps_per_rev} a revolution \
+                         here); use \"time-marching\""
+                    ),
+                );
+            } else if let Some(i) = case.solver.models.iter().position(|m| *m == Model::Uvlm) {
+                self.err(
+                    format!("solver.models[{i}]"),
+                    "\"uvlm\"",
+                    "the lifting surface takes the relaxed wake in steady flight only (no pitch or flap \
+                     harmonics); run \"usll\" or \"ll\" on the periodic relaxed wake, or set free_wake_method \
+                     \"time-marching\"",
+                );
+            }
         }
     }
 

@@ -127,7 +127,7 @@ impl<S: LiftingSystem> Solver<S> {
         // The march's first step finds its trailed kernels built (the same wake, epoch and
         // pose), where it takes the kernel path.
         if kernel_wake(self.num.influence, self.wake_model.as_ref(), self.system.rigid_spin()).is_some() {
-            self.kernels = Some(kernels);
+            self.kernels = vec![(1.0, kernels)];
         }
         Ok(Some(SteadyState { q, gamma, axial_force, iterations: circ.iterations }))
     }

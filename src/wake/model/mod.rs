@@ -53,8 +53,8 @@ pub use free::{FreeWake, RollUp};
 pub use helix::{PrescribedWake, RigidWake, WakeShape, WakeTable, HELD};
 pub use momentum::{momentum_inflow, MomentumInflow};
 pub use relaxed::{
-    bands, near_wake_rows, FreeLayout, RelaxedWake, FINE_MARGIN_DEG, FREE_AGE_STEP_DEG, INNER_ITERATIONS,
-    NODE_TOLERANCE, RELAXATION, ROOT_BANDS,
+    bands, motion_period, near_wake_rows, phase_count, phase_weights, FreeLayout, RelaxedWake, FINE_MARGIN_DEG,
+    FREE_AGE_STEP_DEG, INNER_ITERATIONS, NODE_TOLERANCE, PHASES, RELAXATION, ROOT_BANDS,
 };
 pub use semi_empirical::{
     bracket, fixed_point_distance, fixed_point_residual, next_laid_ct, peak_position, peak_section, roll_up,
@@ -178,6 +178,16 @@ pub trait InducedField {
         let _ = merging;
         self.velocities(wake, points)
     }
+
+    /// The same field with blade 0's bound circulation `gamma` (m²/s, a section each)
+    /// instead of its own, the blade where it is: the field of another instant of a
+    /// periodic state seen from the blade's frame (the periodic relaxed wake,
+    /// [`RelaxedWake`]). `None` where the field cannot (a lifting surface's): the caller
+    /// then takes the field as it is.
+    fn with_bound(&self, gamma: &[f64]) -> Option<Box<dyn InducedField + '_>> {
+        let _ = gamma;
+        None
+    }
 }
 
 /// [`InducedField::sampler`] at every point of `points`: the direct way to
@@ -202,6 +212,15 @@ pub trait WakeModel: Send {
     /// wake) when the rows move with the flow.
     fn rigid(&self) -> Option<RigidWake> {
         None
+    }
+    /// The wake the blade sees at the next step as a blend of rigid wakes: `(weight,
+    /// wake)`, the weights summing to 1. A wake rigid in the blade's frame is one with
+    /// weight 1 ([`Self::rigid`]); the periodic relaxed wake ([`RelaxedWake`]) is rigid at
+    /// each of a few phases of its period and blended between them by the phase of the
+    /// step, so the solver keeps the influence kernels of each phase and blends their
+    /// sums. `None` where the rows move with the flow.
+    fn rigid_phases(&self) -> Option<Vec<(f64, RigidWake)>> {
+        self.rigid().map(|r| vec![(1.0, r)])
     }
     /// Where a run that starts from a developed wake lays its rows: the rigid geometry
     /// (a free wake starts from the prescribed helix of its start inflow).

@@ -202,8 +202,14 @@ pub struct RelaxedWake {
     pub free_rows: usize,
     /// The inboard bands of trailed vorticity, each rolled into one vortex ([`bands`]).
     pub root_bands: usize,
-    /// The geometry, once the first relaxation built it; before, the start shape.
-    table: Option<Arc<WakeTable>>,
+    /// The steps of the blades' motion's period ([`motion_period`]): 1 in steady flight.
+    pub period: usize,
+    /// The geometry, once the first step laid it (before, the start shape): one table per
+    /// phase of the period ([`phase_count`]), phase `m` the wake at the instants `m
+    /// period/phases` steps into it; one in steady flight.
+    tables: Vec<Arc<WakeTable>>,
+    /// The phases of the period the geometry is kept at.
+    phases: usize,
     /// The `C_T` the start shape was laid with.
     start_ct: f64,
     epoch: u64,
@@ -238,7 +244,9 @@ impl RelaxedWake {
             rotor,
             free_rows: free_rows.max(1),
             root_bands: ROOT_BANDS,
-            table: None,
+            period: 1,
+            tables: Vec::new(),
+            phases: 1,
             start_ct,
             epoch: 0,
             turns: Vec::new(),
@@ -247,6 +255,38 @@ impl RelaxedWake {
             renew: false,
             changes: Vec::new(),
         }
+    }
+
+    /// The same wake for blades whose motion repeats every `period` steps (pitch or flap
+    /// harmonics at whole multiples of the rotor speed, [`motion_period`]): its geometry
+    /// kept at [`phase_count`] phases of the period and relaxed at each (the module docs,
+    /// *Under harmonic pitch or flap*). A period of 1 step is the steady wake.
+    pub fn with_period(mut self, period: usize) -> Self {
+        self.period = period.max(1);
+        self.phases = phase_count(self.period);
+        self
+    }
+
+    /// The phases of the period the geometry is kept at.
+    pub fn phases(&self) -> usize {
+        self.phases
+    }
+
+    /// Phase `m`'s geometry as a rigid wake, its epoch its own.
+    fn laying(&self, m: usize) -> RigidWake {
+        RigidWake {
+            velocity: DVec3::ZERO,
+            spin: self.spin,
+            epoch: self.epoch * self.phases as u64 + m as u64,
+            shape: WakeShape::Table(self.tables[m].clone()),
+        }
+    }
+
+    /// The phases' weights at the instant the solver poses the blade next (`shed + 1`
+    /// steps), with their geometry.
+    fn blend(&self) -> Vec<(f64, RigidWake)> {
+        let w = phase_weights((self.shed + 1) % self.period, self.period, self.phases);
+        w.into_iter().enumerate().map(|(m, w)| (w, self.laying(m))).collect()
     }
 
     /// The RMS move of the free nodes over `R` of every relaxation so far.
@@ -351,29 +391,23 @@ impl RelaxedWake {
 
     /// One relaxation of the geometry (the module docs) with the system's `field`, the
     /// lattice's rows carrying their circulation, the blade at the trailing edge `te`.
+    ///
+    /// A periodic wake relaxes every phase's table at once (the module docs, *Under
+    /// harmonic pitch or flap*): each phase's velocities at its free nodes from the wake of
+    /// that instant, then every release phase's tip vortex integrated along its wake age
+    /// with the velocity of the instant it reaches each age, each table taking the nodes
+    /// that are at its phase. With one phase it is the steady relaxation.
     fn relax(&mut self, lattice: &WakeLattice, te: &[DVec3], dt: f64, field: &dyn InducedField) {
         let rows = lattice.rows.len();
         let n = te.len();
-        let Some(old) = self.table.clone() else {
-            return;
-        };
-        if rows < 2 || n < 2 {
+        if self.tables.is_empty() || rows < 2 || n < 2 {
             return;
         }
-        let gammas: Vec<&[f64]> = lattice.rows.iter().map(|r| r.gamma.as_slice()).collect();
+        let old = self.tables.clone();
         self.cache_turns(rows + 1, dt);
         // The table's frame: the trailing edge's tip on +x.
         let (sf, cf) = blade_frame(te);
         let te_table: Vec<DVec3> = te.iter().map(|&p| turned(p, (-sf, cf))).collect();
-        // The wake as the blade at `te` sees it: row i is i + 1 steps old and turned back
-        // as many steps.
-        let mut now = lattice.clone();
-        for (i, row) in now.rows.iter_mut().enumerate() {
-            let to_now = compose(self.turns[i + 1], (sf, cf));
-            for (k, p) in row.pos.iter_mut().enumerate() {
-                *p = turned(old.at(i + 1, k), to_now);
-            }
-        }
         let layout =
             FreeLayout::new(std::f64::consts::TAU / (self.spin.abs() * dt), self.rotor.blades, self.free_rows, rows);
         let FreeLayout { near, free, .. } = layout;
@@ -386,60 +420,164 @@ impl RelaxedWake {
         // rotor's present `C_T` (the module docs, *The inboard sheet*).
         let tip = nb - 1;
         let tip_node = bands[tip].start;
-        let points: Vec<DVec3> = ages.iter().map(|&a| now.rows[a - 1].pos[tip_node]).collect();
         let merging = layout.merging();
-        let induced = field.velocities_merged(&now, &points, merging);
-        // Each free node's velocity back in the frame of its release; between two nodes of
-        // the age step, linear in age.
-        let at_node = |j: usize| {
-            let (s, c) = compose(self.turns[ages[j]], (sf, cf));
-            turned(induced[j], (-s, c)) + self.freestream
-        };
-        let velocity = |a: usize| match layout.between(a) {
-            (j, _, 0.0) => at_node(j),
-            (j, k, f) => at_node(j) * (1.0 - f) + at_node(k) * f,
-        };
-        let (mut y, mut x) = near_wake_rows(&te_table, &gammas, &bands, near, self.near_velocity() * dt);
-        let sheet =
-            self.laid_bands(&te_table, &bands, &x, near, rows, dt, thrust_coefficient(&self.momentum, &self.rotor));
-        // Past the table's last row each band drifts on: the tip vortex with the axial part
-        // of its oldest free node's velocity, the sheet as its last step.
-        let drift: Vec<DVec3> = (0..nb)
-            .map(|b| match (b == tip, &sheet[..]) {
-                (true, _) => self.axis * self.axis.dot(velocity(free)) * dt,
-                (false, [.., before, last]) => last[b] - before[b],
-                (false, _) => self.near_velocity() * dt,
-            })
-            .collect();
-        for a in near..rows {
-            for (b, xb) in x.iter_mut().enumerate() {
-                *xb = if b != tip {
-                    sheet[a - near][b]
-                } else if a < free {
-                    *xb + (velocity(a) + velocity(a + 1)) * (0.5 * dt)
-                } else {
-                    *xb + drift[b]
-                };
+        let (period, phases) = (self.period, self.tables.len());
+        let spacing = period / phases;
+        let window = self.momentum.window.max(1);
+        // The lattice's row that carries what row `i` carried `back` steps ago: older rows
+        // than the lattice keeps wrap by a revolution (they carry the last revolution's
+        // circulation: [`renew_start_rows`]).
+        let shifted = |i: usize| {
+            let mut j = i;
+            while j >= rows && j >= window {
+                j -= window;
             }
-            y.push(band_row(n, &bands, &x));
+            j.min(rows - 1)
+        };
+        let ct = thrust_coefficient(&self.momentum, &self.rotor);
+        // Every phase's velocities on the phases' mean geometry (the module docs, *Under
+        // harmonic pitch or flap*); the steady wake's on its one table.
+        let mean = match phases {
+            1 => old[0].clone(),
+            _ => Arc::new(WakeTable {
+                rows: (0..old[0].rows.len())
+                    .map(|a| {
+                        (0..n)
+                            .map(|k| old.iter().fold(DVec3::ZERO, |acc, t| acc + t.rows[a][k]) / phases as f64)
+                            .collect()
+                    })
+                    .collect(),
+                drift: (0..n)
+                    .map(|k| old.iter().fold(DVec3::ZERO, |acc, t| acc + t.drift[k]) / phases as f64)
+                    .collect(),
+            }),
+        };
+        // Per phase: the velocity at its free nodes in the frame of their release, and its
+        // table's near wake and inboard sheet.
+        let mut at_nodes: Vec<Vec<DVec3>> = Vec::with_capacity(phases);
+        let mut laid: Vec<(Vec<Vec<DVec3>>, Vec<Vec<DVec3>>)> = Vec::with_capacity(phases);
+        for m in 0..phases {
+            // The phase's last instant, `back` steps before the lattice's (`shed + 1`: the
+            // instant the solver poses the blade next).
+            let back = (self.shed + 1 + period - (m * spacing) % period) % period;
+            // The wake as the blade at `te` sees it: row i is i + 1 steps old and turned
+            // back as many steps, with the circulation it had `back` steps ago.
+            let mut now = lattice.clone();
+            for (i, row) in now.rows.iter_mut().enumerate() {
+                let to_now = compose(self.turns[i + 1], (sf, cf));
+                for (k, p) in row.pos.iter_mut().enumerate() {
+                    *p = turned(mean.at(i + 1, k), to_now);
+                }
+                if back > 0 {
+                    row.gamma.clone_from(&lattice.rows[shifted(i + back)].gamma);
+                }
+            }
+            let bound = match back {
+                0 => None,
+                _ => field.with_bound(&lattice.rows[shifted(back)].gamma),
+            };
+            let field_then: &dyn InducedField = bound.as_deref().unwrap_or(field);
+            let points: Vec<DVec3> = ages.iter().map(|&a| now.rows[a - 1].pos[tip_node]).collect();
+            let induced = field_then.velocities_merged(&now, &points, merging);
+            // Each free node's velocity back in the frame of its release.
+            at_nodes.push(
+                induced
+                    .iter()
+                    .zip(ages)
+                    .map(|(&v, &a)| {
+                        let (s, c) = compose(self.turns[a], (sf, cf));
+                        turned(v, (-s, c)) + self.freestream
+                    })
+                    .collect(),
+            );
+            let gammas: Vec<&[f64]> = now.rows.iter().map(|r| r.gamma.as_slice()).collect();
+            let (y, x) = near_wake_rows(&te_table, &gammas, &bands, near, self.near_velocity() * dt);
+            let sheet = self.laid_bands(&te_table, &bands, &x, near, rows, dt, ct);
+            laid.push((y, sheet));
+        }
+        // The velocity at every free node at each instant of the period (the phases'
+        // blended, [`phase_weights`]).
+        let blended: Vec<Vec<DVec3>> = match phases {
+            1 => vec![at_nodes[0].clone()],
+            _ => (0..period)
+                .map(|t| {
+                    let w = phase_weights(t, period, phases);
+                    (0..ages.len())
+                        .map(|j| (0..phases).fold(DVec3::ZERO, |acc, m| acc + at_nodes[m][j] * w[m]))
+                        .collect()
+                })
+                .collect(),
+        };
+        // At the instant `t` (steps, any), at age `a`: between two nodes, linear in age.
+        let velocity = |t: usize, a: usize| {
+            let at = &blended[t % blended.len()];
+            match layout.between(a) {
+                (j, _, 0.0) => at[j],
+                (j, k, f) => at[j] * (1.0 - f) + at[k] * f,
+            }
+        };
+        // Past the table's last row the tip vortex drifts on with the axial part of its
+        // oldest free node's velocity, its mean over the period.
+        let oldest = ages.len() - 1;
+        let mean_oldest = at_nodes.iter().fold(DVec3::ZERO, |acc, v| acc + v[oldest]) / phases as f64;
+        let tip_drift = self.axis * self.axis.dot(mean_oldest) * dt;
+        // Every release phase's tip vortex along its age, from its near wake's end (the
+        // roll-up of the row it was shed with: the youngest released at that phase and at
+        // least the near wake's age old, as each table's near wake takes it); each node
+        // goes to the table of the instant it is at.
+        let mut tips: Vec<Vec<DVec3>> = vec![vec![DVec3::ZERO; rows + 1]; phases];
+        let carried_to_end: Vec<DVec3> =
+            te_table.iter().map(|&p| p + self.near_velocity() * dt * near as f64).collect();
+        for r in 0..period {
+            let from = near - 1 + (self.shed + 2 * period - (near - 1) % period - r) % period;
+            let g = lattice.rows[shifted(from)].gamma.as_slice();
+            let mut x = roll_up_point(g, &bands[tip], |k| carried_to_end[k]);
+            for a in near..rows {
+                x = if a < free {
+                    x + (velocity(r + a, a) + velocity(r + a + 1, a + 1)) * (0.5 * dt)
+                } else {
+                    x + tip_drift
+                };
+                if (r + a + 1) % spacing == 0 {
+                    tips[((r + a + 1) % period) / spacing][a + 1] = x;
+                }
+            }
         }
         // Relax, and measure the move of the free nodes (the tip vortex's, once per age).
         let free_node = |a: usize, k: usize| (near..=free).contains(&a) && k == tip_node;
         let (mut sum, mut count) = (0.0, 0usize);
-        for (a, row) in y.iter_mut().enumerate().skip(1) {
-            for (k, p) in row.iter_mut().enumerate() {
-                let o = old.at(a, k);
-                let moved = (*p - o) * RELAXATION;
-                *p = o + moved;
-                if free_node(a, k) {
-                    sum += moved.length_squared();
-                    count += 1;
+        let mut tables = Vec::with_capacity(phases);
+        for (m, (mut y, sheet)) in laid.into_iter().enumerate() {
+            let mut x = vec![DVec3::ZERO; nb];
+            for a in near..rows {
+                for (b, xb) in x.iter_mut().enumerate() {
+                    *xb = if b != tip { sheet[a - near][b] } else { tips[m][a + 1] };
+                }
+                y.push(band_row(n, &bands, &x));
+            }
+            for (a, row) in y.iter_mut().enumerate().skip(1) {
+                for (k, p) in row.iter_mut().enumerate() {
+                    let o = old[m].at(a, k);
+                    let moved = (*p - o) * RELAXATION;
+                    *p = o + moved;
+                    if free_node(a, k) {
+                        sum += moved.length_squared();
+                        count += 1;
+                    }
                 }
             }
+            // Past the table's last row the sheet drifts on as its last step.
+            let drift: Vec<DVec3> = (0..n)
+                .map(|k| match (band_of(&bands, k), &sheet[..]) {
+                    (b, _) if b == tip => tip_drift,
+                    (b, [.., before, last]) => last[b] - before[b],
+                    _ => self.near_velocity() * dt,
+                })
+                .collect();
+            tables.push(Arc::new(WakeTable { rows: y, drift }));
         }
         self.changes.push(libm::sqrt(sum / count.max(1) as f64) / self.rotor.radius);
-        let drift = (0..n).map(|k| drift[band_of(&bands, k)]).collect();
-        self.table = Some(Arc::new(WakeTable { rows: y, drift }));
+        self.tables = tables;
         self.epoch += 1;
     }
 
@@ -559,9 +697,10 @@ impl WakeModel for RelaxedWake {
             // at 7.5e-4 R on `bo105-hover`).
             renew_start_rows(lattice, self.shed.min(self.momentum.window), self.momentum.window);
         }
-        if self.table.is_none() {
+        if self.tables.is_empty() {
             let gammas: Vec<&[f64]> = lattice.rows.iter().map(|r| r.gamma.as_slice()).collect();
-            self.table = Some(Arc::new(self.start_table(release.te, lattice.rows.len(), release.dt, &gammas)));
+            let start = Arc::new(self.start_table(release.te, lattice.rows.len(), release.dt, &gammas));
+            self.tables = vec![start; self.phases];
             self.epoch += 1;
         }
         if self.shed >= self.momentum.window && self.since >= self.interval() {
@@ -570,9 +709,26 @@ impl WakeModel for RelaxedWake {
             }
             self.since = 0;
         }
-        let rigid = self.rigid().expect("a relaxed wake is rigid between relaxations");
         self.cache_turns(lattice.rows.len(), release.dt);
-        rigid.lay_lattice(lattice, release.te, release.dt, |i| self.turns[i]);
+        if self.phases == 1 {
+            let rigid = self.rigid().expect("a steady relaxed wake is rigid between relaxations");
+            rigid.lay_lattice(lattice, release.te, release.dt, |i| self.turns[i]);
+            return;
+        }
+        // The phases' geometry blended for the instant the solver poses the blade next.
+        let blend: Vec<(f64, RigidWake)> = self.blend().into_iter().filter(|(w, _)| *w != 0.0).collect();
+        let mut laid = vec![DVec3::ZERO; release.te.len()];
+        lattice.share = 0.0;
+        for (i, row) in lattice.rows.iter_mut().enumerate() {
+            row.alt = None;
+            row.pos.fill(DVec3::ZERO);
+            for (w, rigid) in &blend {
+                rigid.lay_row_turned(release.te, self.turns[i], i + 1, release.dt, &mut laid);
+                for (p, l) in row.pos.iter_mut().zip(&laid) {
+                    *p += *l * *w;
+                }
+            }
+        }
     }
 
     fn after_step(&mut self, axial_force: f64) -> Result<(), String> {
@@ -596,19 +752,93 @@ impl WakeModel for RelaxedWake {
     }
 
     /// The table; before the first step (for the developed start's layout) Landgrebe's
-    /// start shape, which the first step lays again as the rolled-up start table.
+    /// start shape, which the first step lays again as the rolled-up start table. A
+    /// periodic wake, once laid, is rigid at each phase, not between them: `None`
+    /// ([`Self::rigid_phases`]).
     fn rigid(&self) -> Option<RigidWake> {
-        let (velocity, shape) = match &self.table {
-            Some(t) => (DVec3::ZERO, WakeShape::Table(t.clone())),
-            None => (
-                self.freestream,
-                WakeShape::SemiEmpirical(SemiEmpirical::Landgrebe.shape_at_peak_section(
+        match self.tables.len() {
+            0 => Some(RigidWake {
+                velocity: self.freestream,
+                spin: self.spin,
+                epoch: self.epoch,
+                shape: WakeShape::SemiEmpirical(SemiEmpirical::Landgrebe.shape_at_peak_section(
                     self.start_ct,
                     &self.rotor,
                     self.axis,
                 )),
-            ),
-        };
-        Some(RigidWake { velocity, spin: self.spin, epoch: self.epoch, shape })
+            }),
+            1 => Some(RigidWake {
+                velocity: DVec3::ZERO,
+                spin: self.spin,
+                epoch: self.epoch,
+                shape: WakeShape::Table(self.tables[0].clone()),
+            }),
+            _ => None,
+        }
     }
+
+    /// Every phase's table with its weight at the next step ([`phase_weights`]); the
+    /// steady wake's one table, or the start shape, with weight 1.
+    fn rigid_phases(&self) -> Option<Vec<(f64, RigidWake)>> {
+        match self.tables.len() {
+            0 | 1 => self.rigid().map(|r| vec![(1.0, r)]),
+            _ => Some(self.blend()),
+        }
+    }
+}
+
+/// The most phases a periodic relaxed wake keeps its geometry at: four, so that the
+/// blend ([`phase_weights`]) holds the period's mean, its first harmonic (a 2/rev pitch's
+/// own frequency over a period of half a revolution) and the cosine of its second exactly.
+pub const PHASES: usize = 4;
+
+/// The phases a wake of `period` steps is kept at: the most, up to [`PHASES`], that divide
+/// the period into whole steps (one for a steady wake).
+pub fn phase_count(period: usize) -> usize {
+    (1..=PHASES.min(period.max(1))).rev().find(|m| period % m == 0).unwrap_or(1)
+}
+
+/// The weights of the `phases` phases (equally spaced over a period of `period` steps,
+/// phase `m` at step `m period/phases`) at step `t` of the period: trigonometric
+/// interpolation, `c_m(θ) = (1/M)(1 + 2 Σ_{k=1}^{⌈M/2⌉−1} cos k(θ − θ_m) + [M even] cos (M/2)(θ − θ_m))`
+/// with `θ = 2π t/period`, `θ_m = 2π m/M`, `M = phases`: a value given at the phases is
+/// blended exactly where it is a trigonometric polynomial of those orders in the phase
+/// (the weights sum to 1; at a phase's own instant they are 1 there and exactly 0
+/// elsewhere).
+pub fn phase_weights(t: usize, period: usize, phases: usize) -> Vec<f64> {
+    let phases = phases.max(1);
+    let spacing = (period / phases).max(1);
+    if t % spacing == 0 {
+        let mut w = vec![0.0; phases];
+        w[(t / spacing) % phases] = 1.0;
+        return w;
+    }
+    let theta = std::f64::consts::TAU * t as f64 / period as f64;
+    let orders = phases.div_ceil(2) - 1;
+    (0..phases)
+        .map(|m| {
+            let d = theta - std::f64::consts::TAU * m as f64 / phases as f64;
+            let mut sum = 1.0;
+            for k in 1..=orders {
+                sum += 2.0 * libm::cos(k as f64 * d);
+            }
+            if phases % 2 == 0 {
+                sum += libm::cos((phases / 2) as f64 * d);
+            }
+            sum / phases as f64
+        })
+        .collect()
+}
+
+/// The steps in which harmonics of `per_rev` times the rotor speed (pitch and flap, each
+/// with a non-zero amplitude) repeat, on a rotor stepped `steps_per_rev` times a
+/// revolution: the least divisor `P` of `steps_per_rev` with `h P/steps_per_rev` whole for
+/// every `h` (to 1e-9); 1 with none; `None` where none repeats within a revolution (a
+/// harmonic at a fraction of the rotor speed, or one whose period is no whole number of
+/// steps), which a periodic relaxed wake cannot take.
+pub fn motion_period(per_rev: &[f64], steps_per_rev: usize) -> Option<usize> {
+    let whole = |x: f64| (x - libm::round(x)).abs() < 1e-9;
+    (1..=steps_per_rev.max(1))
+        .filter(|p| steps_per_rev % p == 0)
+        .find(|&p| per_rev.iter().all(|&h| whole(h * p as f64 / steps_per_rev as f64)))
 }
