@@ -5,6 +5,9 @@
 //! node moves in the result (one per relaxation: 8 at the end of every revolution from the
 //! first), its wake drawn, and its thrust and torque histories equal to `ullt run`'s of the
 //! same case to the bit; the screenshot `relaxed-wake.png` is the wake view at the end.
+//! The periodic relaxed wake likewise: `bo105-pitch-2p` (2/rev pitch) lightened (8
+//! sections, 7.5°: a period of 24 steps, four phases), its thrust and torque and node moves
+//! the command line's to the bit, its 2/rev thrust harmonic shown.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import path from "node:path";
@@ -38,6 +41,27 @@ test("the relaxed free wake runs on the page to the bits of the command line, it
     const { pixels, lit } = await canvasStats(p);
     assert.ok(lit / pixels >= 0.01, `only ${((100 * lit) / pixels).toFixed(2)}% of the wake canvas drawn`);
     await p.locator("#wake-host").screenshot({ path: path.join(outDir(), "relaxed-wake.png") });
+    assert.deepEqual(p.problems, []);
+  });
+});
+
+test("the periodic relaxed free wake runs on the page to the bits of the command line", { timeout: 900_000 }, async () => {
+  await withPresetPage("bo105-pitch-2p", async (p) => {
+    await p.selectOption('.field[data-path="solver.wake"] select', "free");
+    await p.selectOption('.field[data-path="solver.free_wake_method"] select', "relaxation");
+    await fillField(p, "solver.free_wake_revolutions", "2");
+    const { caseJson, run } = await runFreeWake(p, {
+      only: "usll",
+      size: { revolutions: "4", wakeRevolutions: "4", sections: "8", azimuthStepDeg: "7.5" },
+    });
+    const c = JSON.parse(caseJson);
+    assert.equal(c.solver.free_wake_method, "relaxation");
+    assert.equal(c.motion.pitch[0].per_rev, 2, "the 2/rev pitch kept");
+    const moves = await p.evaluate(() => window.ulltPage.run.results.usll.wake_relaxation_rms_r);
+    const nat = nativeRun(caseJson, "relaxed-periodic-wake").result.models.usll;
+    for (const h of ["thrust_n", "torque_nm"]) sameBits(run.hist.usll[h], nat[h], `usll ${h}`);
+    assert.deepEqual(moves, nat.wake_relaxation_rms_r, "the node moves are the command line's");
+    assert.ok(nat.harmonics.some((h) => h.per_rev === 2 && h.thrust_amplitude_n > 0), "a 2/rev thrust harmonic");
     assert.deepEqual(p.problems, []);
   });
 });

@@ -26,7 +26,7 @@ use crate::case::validate::{CaseError, MAX_MEMORY_BYTES, MAX_RUN_SECONDS};
 use crate::case::{Case, FreeWakeMethod, Model, WakeKind, DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_TREE_THETA};
 use crate::solver::SectionModel;
 use crate::wake::lattice::{groups, Merging};
-use crate::wake::model::{FreeLayout, INNER_ITERATIONS, ROOT_BANDS};
+use crate::wake::model::{motion_period, phase_count, FreeLayout, INNER_ITERATIONS, ROOT_BANDS};
 use crate::wake::tree::TreeSettings;
 use serde::Serialize;
 
@@ -377,6 +377,14 @@ fn estimate_lifting_line(case: &Case, model: SectionModel) -> CostEstimate {
         (WakeKind::Free, true) => {
             prescribed_work(&mut est, &z, &sampling, g);
             relaxation_work(&mut est, case, &z);
+            // A periodic relaxed wake is kept at its phases: each its kernels (built, kept
+            // and multiplied every step), each its velocities every relaxation.
+            let phases = relaxed_phases(case, &z) as f64;
+            est.build_evaluations *= phases;
+            est.kernel_builds *= phases as u64;
+            est.multiply_adds *= phases;
+            est.memory_bytes *= phases;
+            est.direct_evaluations *= phases;
         }
         (WakeKind::Free, false) => free_work(&mut est, case, &z, &sampling),
     }
@@ -424,6 +432,13 @@ fn steady_work(est: &mut CostEstimate, z: &Sizes, g: f64) {
 /// True for a rotor whose free wake is relaxed (`solver.free_wake_method` `"relaxation"`).
 fn relaxed(case: &Case) -> bool {
     matches!(case, Case::Rotor(c) if c.solver.wake == WakeKind::Free && setup::free_wake_method(c) == FreeWakeMethod::Relaxation)
+}
+
+/// The phases a relaxed wake keeps its geometry at ([`phase_count`] of the motion's
+/// period, [`motion_period`]): 1 in steady flight.
+fn relaxed_phases(case: &Case, z: &Sizes) -> usize {
+    let Case::Rotor(c) = case else { return 1 };
+    phase_count(motion_period(&c.motion.moving_per_rev(), z.steps_per_rev).unwrap_or(1))
 }
 
 /// The relaxed wake's own work beside a prescribed wake's (its kernels are built once per

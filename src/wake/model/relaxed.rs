@@ -5,7 +5,8 @@
 //!
 //! ## What is solved
 //!
-//! In steady hover or axial flight the wake is steady in the blade's frame: the node that
+//! In steady hover or axial flight the wake is steady in the blade's frame (under harmonic
+//! pitch or flap, periodic: below, *Under harmonic pitch or flap*): the node that
 //! left span node `k` `a` steps ago sits, in the frame the blade had when it released it,
 //! at `x_k(a)`, the same for every row. Its inertial velocity is the freestream plus what
 //! every filament induces there, `V(x)`, so the geometry obeys `dx_k/dζ = V(x_k)/Ω` along
@@ -67,6 +68,43 @@
 //! (a vortex of the root's sign at 0.08 `R`, whose self-induction drives it up against the
 //! weak inflow inside the root cutout); and the tip vortex alone is a fifth of the nodes to
 //! evaluate (README, *The relaxed free wake*).
+//!
+//! ## Under harmonic pitch or flap: the periodic wake
+//!
+//! With pitch or flap harmonics at whole multiples of the rotor speed, the same on every
+//! blade at once (the seed's collective motions), the wake is periodic in the blade's
+//! frame: its geometry at the instant `t` repeats with the motion's period `P`
+//! ([`motion_period`], in steps: 72 for `bo105-pitch-2p`'s 2/rev at 2.5°), the PIR's
+//! periodic boundary condition in azimuth. It is kept as one table per phase at `M`
+//! instants of the period ([`phase_count`]: [`PHASES`] = 4 where they divide it into whole
+//! steps), table `m` the wake at the instants `m P/M` into it (effective instant `shed + 1`,
+//! the solver's next pose); between them every node is blended trigonometrically
+//! ([`phase_weights`]: exact for the period's mean, its first harmonic and its second's
+//! cosine). Every relaxation:
+//!
+//! 1. at each phase, the velocity at its free nodes from the wake of that instant: the
+//!    rows carrying the circulation they had then (the lattice's rows `back` steps older,
+//!    the rows past the lattice's end the last revolution's), the bound vortex its
+//!    circulation then ([`InducedField::with_bound`]);
+//! 2. every release phase's tip vortex integrated along its wake age as the steady one,
+//!    each step with the velocity of the instant it is at (the phases' blended), from the
+//!    roll-up of the row it was shed with; each table takes the nodes of its instant;
+//! 3. every table relaxed by [`RELAXATION`], the convergence the RMS move over every
+//!    phase's free nodes.
+//!
+//! The phases' velocities are evaluated on their mean geometry, each with its own
+//! circulation: a phase's departure from the mean moves with the loads of its instant, not
+//! with its own induction. Evaluated each on its own table, the departures grew by 1.4–1.7
+//! times a relaxation with the loads held (`bo105-pitch-2p` at 1e-9° of pitch, four
+//! phases; two alike): the hover helix's own instability, which the steady relaxation's
+//! symmetry keeps out and a time march from rest shows as chaos (README, *The periodic
+//! relaxed wake*).
+//!
+//! The blades see the phases' fields blended with the same weights
+//! ([`WakeModel::rigid_phases`]): each phase's table is rigid in the blade's frame, so each
+//! keeps its influence kernels, and a step costs a product per phase. The direct path sums
+//! each phase's wake alone and blends the sums alike (the reference, `solver/step.rs`).
+//! The lattice the wake view and the results read is the blended geometry.
 //!
 //! ## Where it starts
 //!
