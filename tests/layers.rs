@@ -27,9 +27,14 @@ const CASE_USES_OF_SECTION: &[&str] = &["mean_line"];
 
 /// What of `wake` the case files may name (`crate::wake::X…`, X listed): the names of the
 /// rotor's prescribed wake shapes and the default one, so that a case accepts exactly the
-/// shapes the driver builds; not the models or their constructors.
-const CASE_USES_OF_WAKE: &[&str] =
-    &["model::rotor_wake_shape_names", "model::rotor_wake_shape_texts", "model::DEFAULT_ROTOR_WAKE_SHAPE"];
+/// shapes the driver builds, and the periodic relaxed wake's period of a motion, so that a
+/// case accepts exactly the motions it takes; not the models or their constructors.
+const CASE_USES_OF_WAKE: &[&str] = &[
+    "model::rotor_wake_shape_names",
+    "model::rotor_wake_shape_texts",
+    "model::DEFAULT_ROTOR_WAKE_SHAPE",
+    "model::period_steps",
+];
 
 /// The parts of `layer` that `code` names: `crate::layer::a::b` gives `a::b`, and
 /// `crate::layer::a::{b, c::d}` gives `a::b` and `a::c::d`; a brace list not closed on the

@@ -25,7 +25,7 @@ use ullt::driver::Simulation;
 use ullt::wake::biot_savart::{induced_velocity, CoreModel, Segments};
 use ullt::wake::lattice::{groups, trailed_strength, Merging};
 use ullt::wake::model::{
-    bands, motion_period, near_wake_rows, phase_count, phase_weights, FreeLayout, RigidWake, SemiEmpiricalShape,
+    bands, near_wake_rows, period_steps, phase_count, phase_weights, FreeLayout, RigidWake, SemiEmpiricalShape,
     WakeShape, WakeTable, FINE_MARGIN_DEG, FREE_AGE_STEP_DEG, INNER_ITERATIONS, NODE_TOLERANCE, PHASES,
 };
 
@@ -268,13 +268,13 @@ fn the_phase_weights_blend_a_first_harmonic_and_its_second_cosine_exactly() {
 
 #[test]
 fn the_motions_period_is_the_least_whole_steps_in_which_every_harmonic_repeats() {
-    assert_eq!(motion_period(&[], 144), Some(1));
-    assert_eq!(motion_period(&[2.0], 144), Some(72));
-    assert_eq!(motion_period(&[4.0], 144), Some(36));
-    assert_eq!(motion_period(&[2.0, 1.0], 144), Some(144));
-    assert_eq!(motion_period(&[2.0, 3.0], 72), Some(72));
-    assert_eq!(motion_period(&[1.5], 144), None, "1.5/rev repeats every two revolutions");
-    assert_eq!(motion_period(&[5.0], 72), Some(72), "5/rev: a revolution is its least period in whole steps");
+    assert_eq!(period_steps(&[], 144), Some(1));
+    assert_eq!(period_steps(&[2.0], 144), Some(72));
+    assert_eq!(period_steps(&[4.0], 144), Some(36));
+    assert_eq!(period_steps(&[2.0, 1.0], 144), Some(144));
+    assert_eq!(period_steps(&[2.0, 3.0], 72), Some(72));
+    assert_eq!(period_steps(&[1.5], 144), None, "1.5/rev repeats every two revolutions");
+    assert_eq!(period_steps(&[5.0], 72), Some(72), "5/rev: a revolution is its least period in whole steps");
 }
 
 /// `bo105-pitch-2p` shrunk in azimuth and wake (5° steps: a period of 36 steps, four

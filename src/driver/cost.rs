@@ -26,7 +26,7 @@ use crate::case::validate::{CaseError, MAX_MEMORY_BYTES, MAX_RUN_SECONDS};
 use crate::case::{Case, FreeWakeMethod, Model, WakeKind, DEFAULT_FREE_WAKE_REVOLUTIONS, DEFAULT_TREE_THETA};
 use crate::solver::SectionModel;
 use crate::wake::lattice::{groups, Merging};
-use crate::wake::model::{motion_period, phase_count, FreeLayout, INNER_ITERATIONS, ROOT_BANDS};
+use crate::wake::model::{period_steps, phase_count, FreeLayout, INNER_ITERATIONS, ROOT_BANDS};
 use crate::wake::tree::TreeSettings;
 use serde::Serialize;
 
@@ -435,10 +435,10 @@ fn relaxed(case: &Case) -> bool {
 }
 
 /// The phases a relaxed wake keeps its geometry at ([`phase_count`] of the motion's
-/// period, [`motion_period`]): 1 in steady flight.
+/// period, [`period_steps`]): 1 in steady flight.
 fn relaxed_phases(case: &Case, z: &Sizes) -> usize {
     let Case::Rotor(c) = case else { return 1 };
-    phase_count(motion_period(&c.motion.moving_per_rev(), z.steps_per_rev).unwrap_or(1))
+    phase_count(period_steps(&c.motion.moving_per_rev(), z.steps_per_rev).unwrap_or(1))
 }
 
 /// The relaxed wake's own work beside a prescribed wake's (its kernels are built once per

@@ -13,7 +13,7 @@ use crate::case::schema::{
     WakeKind,
 };
 use crate::section::mean_line::MeanLine;
-use crate::wake::model::motion_period;
+use crate::wake::model::period_steps;
 
 impl Checker {
     pub(super) fn rotor_case(&mut self, case: &RotorCase) {
@@ -33,7 +33,7 @@ impl Checker {
 
     /// `solver.free_wake_method`: a free-wake setting; the relaxation solves a steady or a
     /// periodic wake, so its pitch and flap harmonics must repeat within a revolution in
-    /// whole steps ([`motion_period`]), and the lifting surface takes only the steady one
+    /// whole steps ([`period_steps`]), and the lifting surface takes only the steady one
     /// (its kernels hold a wake rigid in the blade's frame, which a periodic one is not:
     /// with the direct sums over its wake every step it would run for hours).
     fn free_wake_method(&mut self, case: &RotorCase) {
@@ -53,15 +53,12 @@ impl Checker {
             };
             // As `driver::setup::rotor_stepping` counts them.
             let steps_per_rev = (360.0 / step).round().max(1.0) as usize;
-            if motion_period(&moving, steps_per_rev).is_none() {
+            if period_steps(&moving, steps_per_rev).is_none() {
                 self.err(
                     "solver.free_wake_method",
                     name,
-                    format!(
-                        "relaxes a wake that repeats within a revolution: every pitch and flap harmonic's per_rev \
-                         must be a whole number whose period is whole azimuth steps ({steps_per_rev} a revolution \
-                         here); use \"time-marching\""
-                    ),
+                    "relaxes a wake that repeats within a revolution: every pitch and flap harmonic's per_rev must \
+                     be a whole number; use \"time-marching\"",
                 );
             } else if let Some(i) = case.solver.models.iter().position(|m| *m == Model::Uvlm) {
                 self.err(

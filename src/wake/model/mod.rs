@@ -53,7 +53,7 @@ pub use free::{FreeWake, RollUp};
 pub use helix::{PrescribedWake, RigidWake, WakeShape, WakeTable, HELD};
 pub use momentum::{momentum_inflow, MomentumInflow};
 pub use relaxed::{
-    bands, motion_period, near_wake_rows, phase_count, phase_weights, FreeLayout, RelaxedWake, FINE_MARGIN_DEG,
+    bands, near_wake_rows, period_steps, phase_count, phase_weights, FreeLayout, RelaxedWake, FINE_MARGIN_DEG,
     FREE_AGE_STEP_DEG, INNER_ITERATIONS, NODE_TOLERANCE, PHASES, RELAXATION, ROOT_BANDS,
 };
 pub use semi_empirical::{

@@ -74,7 +74,7 @@
 //! With pitch or flap harmonics at whole multiples of the rotor speed, the same on every
 //! blade at once (the seed's collective motions), the wake is periodic in the blade's
 //! frame: its geometry at the instant `t` repeats with the motion's period `P`
-//! ([`motion_period`], in steps: 72 for `bo105-pitch-2p`'s 2/rev at 2.5°), the PIR's
+//! ([`period_steps`], in steps: 72 for `bo105-pitch-2p`'s 2/rev at 2.5°), the PIR's
 //! periodic boundary condition in azimuth. It is kept as one table per phase at `M`
 //! instants of the period ([`phase_count`]: [`PHASES`] = 4 where they divide it into whole
 //! steps), table `m` the wake at the instants `m P/M` into it (effective instant `shed + 1`,
@@ -240,7 +240,7 @@ pub struct RelaxedWake {
     pub free_rows: usize,
     /// The inboard bands of trailed vorticity, each rolled into one vortex ([`bands`]).
     pub root_bands: usize,
-    /// The steps of the blades' motion's period ([`motion_period`]): 1 in steady flight.
+    /// The steps of the blades' motion's period ([`period_steps`]): 1 in steady flight.
     pub period: usize,
     /// The geometry, once the first step laid it (before, the start shape): one table per
     /// phase of the period ([`phase_count`]), phase `m` the wake at the instants `m
@@ -296,7 +296,7 @@ impl RelaxedWake {
     }
 
     /// The same wake for blades whose motion repeats every `period` steps (pitch or flap
-    /// harmonics at whole multiples of the rotor speed, [`motion_period`]): its geometry
+    /// harmonics at whole multiples of the rotor speed, [`period_steps`]): its geometry
     /// kept at [`phase_count`] phases of the period and relaxed at each (the module docs,
     /// *Under harmonic pitch or flap*). A period of 1 step is the steady wake.
     pub fn with_period(mut self, period: usize) -> Self {
@@ -493,7 +493,7 @@ impl RelaxedWake {
         // Per phase: the velocity at its free nodes in the frame of their release, and its
         // table's near wake and inboard sheet.
         let mut at_nodes: Vec<Vec<DVec3>> = Vec::with_capacity(phases);
-        let mut laid: Vec<(Vec<Vec<DVec3>>, Vec<Vec<DVec3>>)> = Vec::with_capacity(phases);
+        let mut laid: Vec<(Rows, Rows)> = Vec::with_capacity(phases);
         for m in 0..phases {
             // The phase's last instant, `back` steps before the lattice's (`shed + 1`: the
             // instant the solver poses the blade next).
@@ -633,6 +633,9 @@ impl RelaxedWake {
 fn thrust_coefficient(m: &MomentumInflow, rotor: &LandgrebeRotor) -> f64 {
     m.thrust / (m.rho * m.area * rotor.tip_speed * rotor.tip_speed)
 }
+
+/// A table's rows of nodes (`rows[a][k]`, m).
+type Rows = Vec<Vec<DVec3>>;
 
 /// The bands of span nodes (`0..nodes`) that each roll up into one vortex: the tip band,
 /// the nodes outboard of the section `peak` (whose trailed vorticity Landgrebe's tip vortex
@@ -833,7 +836,7 @@ pub const PHASES: usize = 4;
 /// The phases a wake of `period` steps is kept at: the most, up to [`PHASES`], that divide
 /// the period into whole steps (one for a steady wake).
 pub fn phase_count(period: usize) -> usize {
-    (1..=PHASES.min(period.max(1))).rev().find(|m| period % m == 0).unwrap_or(1)
+    (1..=PHASES.min(period.max(1))).rev().find(|&m| period.is_multiple_of(m)).unwrap_or(1)
 }
 
 /// The weights of the `phases` phases (equally spaced over a period of `period` steps,
@@ -846,7 +849,7 @@ pub fn phase_count(period: usize) -> usize {
 pub fn phase_weights(t: usize, period: usize, phases: usize) -> Vec<f64> {
     let phases = phases.max(1);
     let spacing = (period / phases).max(1);
-    if t % spacing == 0 {
+    if t.is_multiple_of(spacing) {
         let mut w = vec![0.0; phases];
         w[(t / spacing) % phases] = 1.0;
         return w;
@@ -860,7 +863,7 @@ pub fn phase_weights(t: usize, period: usize, phases: usize) -> Vec<f64> {
             for k in 1..=orders {
                 sum += 2.0 * libm::cos(k as f64 * d);
             }
-            if phases % 2 == 0 {
+            if phases.is_multiple_of(2) {
                 sum += libm::cos((phases / 2) as f64 * d);
             }
             sum / phases as f64
@@ -871,12 +874,12 @@ pub fn phase_weights(t: usize, period: usize, phases: usize) -> Vec<f64> {
 /// The steps in which harmonics of `per_rev` times the rotor speed (pitch and flap, each
 /// with a non-zero amplitude) repeat, on a rotor stepped `steps_per_rev` times a
 /// revolution: the least divisor `P` of `steps_per_rev` with `h P/steps_per_rev` whole for
-/// every `h` (to 1e-9); 1 with none; `None` where none repeats within a revolution (a
-/// harmonic at a fraction of the rotor speed, or one whose period is no whole number of
-/// steps), which a periodic relaxed wake cannot take.
-pub fn motion_period(per_rev: &[f64], steps_per_rev: usize) -> Option<usize> {
+/// every `h` (to 1e-9); 1 with none; `None` where one does not repeat within a revolution
+/// (a harmonic at a fraction of the rotor speed: 1.5/rev repeats every two), which a
+/// periodic relaxed free wake cannot take.
+pub fn period_steps(per_rev: &[f64], steps_per_rev: usize) -> Option<usize> {
     let whole = |x: f64| (x - libm::round(x)).abs() < 1e-9;
     (1..=steps_per_rev.max(1))
-        .filter(|p| steps_per_rev % p == 0)
+        .filter(|&p| steps_per_rev.is_multiple_of(p))
         .find(|&p| per_rev.iter().all(|&h| whole(h * p as f64 / steps_per_rev as f64)))
 }
