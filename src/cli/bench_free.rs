@@ -13,7 +13,9 @@
 //!   gain in the same sitting;
 //! * the same rolled up beyond its near wake (`solver.free_wake_roll_up: true`);
 //! * `bo105-hover` with the relaxed free wake, USLL, to its convergence;
-//! * the targets: ≤ 60 s natively per model (the seed's case), ≤ 10 s (the relaxed hover).
+//! * `bo105-pitch-2p` with the periodic relaxed free wake, USLL, to its convergence;
+//! * the targets: ≤ 60 s natively per model (the seed's case), ≤ 10 s (the relaxed hover),
+//!   ≤ 30 s (the periodic relaxed wake).
 //!
 //! `--quick` shrinks all (10 sections, 10° steps): a smoke test, not the targets' cases.
 
@@ -78,7 +80,11 @@ pub fn run(quick: bool) -> Result<String, CliError> {
     // 3. The relaxed free wake of bo105-hover, to convergence.
     let Case::Rotor(mut hover) = preset("bo105-hover")? else { unreachable!() };
     shrink(&mut hover);
-    relaxed_line(&mut s, hover, quick)?;
+    relaxed_line(&mut s, hover, TARGET_RELAXED_S, quick)?;
+    // 4. The periodic relaxed free wake of bo105-pitch-2p, to convergence.
+    let Case::Rotor(mut pitching) = preset("bo105-pitch-2p")? else { unreachable!() };
+    shrink(&mut pitching);
+    relaxed_line(&mut s, pitching, TARGET_PERIODIC_RELAXED_S, quick)?;
     s.push_str(&format!(
         "  peak memory of the process: {} MB\n",
         peak_memory_mb().map_or("-".into(), |m| format!("{m:.0}"))
@@ -197,10 +203,15 @@ fn fig7_free_wake(
 /// The speed target for `bo105-hover` with the relaxed free wake, USLL, to convergence (s).
 pub const TARGET_RELAXED_S: f64 = 10.0;
 
-/// `bo105-hover` (`hover`) with the relaxed free wake, USLL alone, to its convergence: wall
-/// and CPU time, the cost model's prediction, revolutions, the last update's node moves and
-/// the mean thrust.
-fn relaxed_line(s: &mut Table, mut hover: crate::case::RotorCase, quick: bool) -> Result<(), CliError> {
+/// The speed target for `bo105-pitch-2p` with the periodic relaxed free wake, to
+/// convergence (s).
+pub const TARGET_PERIODIC_RELAXED_S: f64 = 30.0;
+
+/// A rotor case (`hover`: `bo105-hover`, or `bo105-pitch-2p` for the periodic wake) with
+/// the relaxed free wake, USLL alone, to its convergence: wall and CPU time against
+/// `target` (s), the cost model's prediction, revolutions, the last update's node moves
+/// and the mean thrust.
+fn relaxed_line(s: &mut Table, mut hover: crate::case::RotorCase, target: f64, quick: bool) -> Result<(), CliError> {
     hover.solver.wake = WakeKind::Free;
     hover.solver.free_wake_method = Some(crate::case::FreeWakeMethod::Relaxation);
     hover.solver.models = vec![Model::Usll];
@@ -217,12 +228,13 @@ fn relaxed_line(s: &mut Table, mut hover: crate::case::RotorCase, quick: bool) -
     let last =
         moves.iter().rev().take(r.wake_relaxations_per_update.unwrap_or(1) as usize).fold(0.0f64, |m, &x| m.max(x));
     s.push_str(&format!(
-        "\nbo105-hover, relaxed free wake ({} sections, {}°), usll to convergence: {wall:.1} s wall, {} s cpu (cost model, one core, at most {} revolutions: {predicted:.1} s) {}\n        {} revolutions, largest node move of the last update {last:.1e} R, mean thrust {:.1} N\n",
+        "\n{}, relaxed free wake ({} sections, {}°), usll to convergence: {wall:.1} s wall, {} s cpu (cost model, one core, at most {} revolutions: {predicted:.1} s) {}\n        {} revolutions, largest node move of the last update {last:.1e} R, mean thrust {:.1} N\n",
+        hover.name,
         hover.solver.sections,
         hover.solver.azimuth_step_deg.unwrap_or(0.0),
         cpu.map_or("-".into(), |c| format!("{c:.1}")),
         hover.solver.revolutions.unwrap_or(0.0),
-        if quick { "" } else { super::bench::verdict(wall <= TARGET_RELAXED_S) },
+        if quick { "" } else { super::bench::verdict(wall <= target) },
         r.convergence.revolutions_run,
         r.mean_last_rev.thrust_n,
     ));
