@@ -139,15 +139,7 @@ impl InducedField for SystemField<'_> {
 
     fn with_bound(&self, gamma: &[f64]) -> Option<Box<dyn InducedField + '_>> {
         let pose = self.line?;
-        Some(Box::new(SystemField {
-            blade: blade_segments(pose, gamma, self.cores),
-            line: self.line,
-            origin: self.origin,
-            images: self.images,
-            core_model: self.core_model,
-            cores: self.cores,
-            tree: self.tree,
-        }))
+        Some(Box::new(SystemField { blade: blade_segments(pose, gamma, self.cores), ..*self }))
     }
 
     fn velocities_merged(&self, wake: &WakeLattice, points: &[DVec3], merging: Merging) -> Vec<DVec3> {

@@ -307,6 +307,12 @@ pub fn shown_input(text: &str) -> String {
     }
 }
 
+/// A rotor's azimuth steps per revolution at `step_deg` a step, as
+/// `driver::setup::rotor_stepping` counts them (rounded, at least one).
+pub fn steps_per_rev(step_deg: f64) -> f64 {
+    (360.0 / step_deg).round().max(1.0)
+}
+
 /// Shortest text that reads back as the same `f64` (`-1`, `0.121`, `NaN`, `inf`), in
 /// exponent form outside `[1e-4, 1e16)` (`5e-324`, `1e300`: never hundreds of digits).
 pub fn fmt_f64(x: f64) -> String {

@@ -51,9 +51,7 @@ impl Checker {
             let Some(step) = case.solver.azimuth_step_deg.filter(|x| AZIMUTH_STEP_DEG.contains(*x)) else {
                 return;
             };
-            // As `driver::setup::rotor_stepping` counts them.
-            let steps_per_rev = (360.0 / step).round().max(1.0) as usize;
-            if period_steps(&moving, steps_per_rev).is_none() {
+            if period_steps(&moving, steps_per_rev(step) as usize).is_none() {
                 self.err(
                     "solver.free_wake_method",
                     name,

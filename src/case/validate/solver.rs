@@ -179,8 +179,7 @@ impl Checker {
         if !in_range {
             return;
         }
-        // As `driver::setup::rotor_stepping` counts them.
-        let per_rev = (360.0 / step).round().max(1.0);
+        let per_rev = steps_per_rev(step);
         let steps = (revs * per_rev).round();
         if steps < MIN_STEPS as f64 {
             self.err(

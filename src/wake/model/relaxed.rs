@@ -241,13 +241,11 @@ pub struct RelaxedWake {
     /// The inboard bands of trailed vorticity, each rolled into one vortex ([`bands`]).
     pub root_bands: usize,
     /// The steps of the blades' motion's period ([`period_steps`]): 1 in steady flight.
-    pub period: usize,
+    period: usize,
     /// The geometry, once the first step laid it (before, the start shape): one table per
     /// phase of the period ([`phase_count`]), phase `m` the wake at the instants `m
     /// period/phases` steps into it; one in steady flight.
     tables: Vec<Arc<WakeTable>>,
-    /// The phases of the period the geometry is kept at.
-    phases: usize,
     /// The `C_T` the start shape was laid with.
     start_ct: f64,
     epoch: u64,
@@ -284,7 +282,6 @@ impl RelaxedWake {
             root_bands: ROOT_BANDS,
             period: 1,
             tables: Vec::new(),
-            phases: 1,
             start_ct,
             epoch: 0,
             turns: Vec::new(),
@@ -301,13 +298,12 @@ impl RelaxedWake {
     /// *Under harmonic pitch or flap*). A period of 1 step is the steady wake.
     pub fn with_period(mut self, period: usize) -> Self {
         self.period = period.max(1);
-        self.phases = phase_count(self.period);
         self
     }
 
-    /// The phases of the period the geometry is kept at.
-    pub fn phases(&self) -> usize {
-        self.phases
+    /// The phases of the period the geometry is kept at ([`phase_count`]).
+    fn phases(&self) -> usize {
+        phase_count(self.period)
     }
 
     /// Phase `m`'s geometry as a rigid wake, its epoch its own.
@@ -315,7 +311,7 @@ impl RelaxedWake {
         RigidWake {
             velocity: DVec3::ZERO,
             spin: self.spin,
-            epoch: self.epoch * self.phases as u64 + m as u64,
+            epoch: self.epoch * self.phases() as u64 + m as u64,
             shape: WakeShape::Table(self.tables[m].clone()),
         }
     }
@@ -323,7 +319,7 @@ impl RelaxedWake {
     /// The phases' weights at the instant the solver poses the blade next (`shed + 1`
     /// steps), with their geometry.
     fn blend(&self) -> Vec<(f64, RigidWake)> {
-        let w = phase_weights((self.shed + 1) % self.period, self.period, self.phases);
+        let w = phase_weights((self.shed + 1) % self.period, self.period, self.phases());
         w.into_iter().enumerate().map(|(m, w)| (w, self.laying(m))).collect()
     }
 
@@ -741,7 +737,7 @@ impl WakeModel for RelaxedWake {
         if self.tables.is_empty() {
             let gammas: Vec<&[f64]> = lattice.rows.iter().map(|r| r.gamma.as_slice()).collect();
             let start = Arc::new(self.start_table(release.te, lattice.rows.len(), release.dt, &gammas));
-            self.tables = vec![start; self.phases];
+            self.tables = vec![start; self.phases()];
             self.epoch += 1;
         }
         if self.shed >= self.momentum.window && self.since >= self.interval() {
@@ -751,7 +747,7 @@ impl WakeModel for RelaxedWake {
             self.since = 0;
         }
         self.cache_turns(lattice.rows.len(), release.dt);
-        if self.phases == 1 {
+        if self.phases() == 1 {
             let rigid = self.rigid().expect("a steady relaxed wake is rigid between relaxations");
             rigid.lay_lattice(lattice, release.te, release.dt, |i| self.turns[i]);
             return;
@@ -808,12 +804,7 @@ impl WakeModel for RelaxedWake {
                     self.axis,
                 )),
             }),
-            1 => Some(RigidWake {
-                velocity: DVec3::ZERO,
-                spin: self.spin,
-                epoch: self.epoch,
-                shape: WakeShape::Table(self.tables[0].clone()),
-            }),
+            1 => Some(self.laying(0)),
             _ => None,
         }
     }
